@@ -1,0 +1,64 @@
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Gradients
+{
+    /// <summary>
+    /// Equation (1): the source deformation gradient S_j = Ṽ V⁻¹ of triangle j, where
+    /// V = [v2 − v1, v3 − v1, v4 − v1] and v4 = v1 + (v2 − v1) × (v3 − v1) / sqrt(|(v2 − v1) × (v3 − v1)|)
+    /// lifts the triangle off its plane so the frame rotates and scales with it.
+    /// </summary>
+    public static class SourceGradient
+    {
+        /// <summary>The frame V of equation (1). A zero-area triangle gets a zero third column
+        /// rather than 0/0, so an expression that collapses a triangle gives a finite gradient.</summary>
+        public static Mat3 Frame(Vec3 v1, Vec3 v2, Vec3 v3)
+        {
+            var e1 = v2 - v1;
+            var e2 = v3 - v1;
+            var n = Vec3.Cross(e1, e2);
+            double len = n.Length;
+            var e3 = len > 0 ? n / System.Math.Sqrt(len) : Vec3.Zero;
+            return Mat3.FromColumns(e1, e2, e3);
+        }
+
+        public static Mat3 Frame(Vec3[] p, int[] triangles, int j) =>
+            Frame(p[triangles[3 * j]], p[triangles[3 * j + 1]], p[triangles[3 * j + 2]]);
+    }
+
+    /// <summary>The inverse neutral frames V⁻¹ of every source triangle, computed once; then
+    /// S_j = Ṽ_j V_j⁻¹ for any expression costs one 3×3 product.</summary>
+    public sealed class SourceFrames
+    {
+        public int[] Triangles { get; }
+        public Mat3[] InverseNeutralFrame { get; }
+        /// <summary>False for triangles degenerate in the source neutral: they have no gradient.</summary>
+        public bool[] Valid { get; }
+        public int DegenerateCount { get; }
+
+        public SourceFrames(Vec3[] neutral, int[] triangles, double lengthScale)
+        {
+            Triangles = triangles;
+            int m = triangles.Length / 3;
+            InverseNeutralFrame = new Mat3[m];
+            Valid = new bool[m];
+            int degenerate = 0;
+            for (int j = 0; j < m; j++)
+            {
+                var a = neutral[triangles[3 * j]];
+                var b = neutral[triangles[3 * j + 1]];
+                var c = neutral[triangles[3 * j + 2]];
+                if (!Degeneracy.IsDegenerate(a, b, c, lengthScale) &&
+                    SourceGradient.Frame(a, b, c).TryInvert(out var inv))
+                {
+                    InverseNeutralFrame[j] = inv;
+                    Valid[j] = true;
+                }
+                else degenerate++;
+            }
+            DegenerateCount = degenerate;
+        }
+
+        /// <summary>S_j for the expression with vertex positions <paramref name="shape"/>.</summary>
+        public Mat3 Gradient(int j, Vec3[] shape) => SourceGradient.Frame(shape, Triangles, j) * InverseNeutralFrame[j];
+    }
+}

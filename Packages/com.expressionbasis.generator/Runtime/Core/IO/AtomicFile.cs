@@ -1,0 +1,41 @@
+using System;
+using System.IO;
+using System.Text;
+
+namespace ExpressionBasis.IO
+{
+    /// <summary>Outputs are written whole or not at all: to a temporary file beside the target,
+    /// then renamed over it, so a crash or a cancel never leaves half a file.</summary>
+    public static class AtomicFile
+    {
+        static readonly Encoding Utf8NoBom = new UTF8Encoding(false);
+
+        public static void WriteAllText(string path, string text)
+        {
+            var full = Path.GetFullPath(path);
+            var dir = Path.GetDirectoryName(full);
+            if (!string.IsNullOrEmpty(dir)) Directory.CreateDirectory(dir);
+            var temp = Path.Combine(dir ?? ".", "." + Path.GetFileName(full) + "." + Guid.NewGuid().ToString("N").Substring(0, 8) + ".tmp");
+            try
+            {
+                File.WriteAllText(temp, text, Utf8NoBom);
+                if (File.Exists(full)) File.Replace(temp, full, null);
+                else File.Move(temp, full);
+            }
+            catch
+            {
+                try { if (File.Exists(temp)) File.Delete(temp); } catch (IOException) { }
+                throw;
+            }
+        }
+
+        /// <summary>True when two paths name the same file (after resolving them).</summary>
+        public static bool SamePath(string a, string b)
+        {
+            var fa = Path.GetFullPath(a).TrimEnd(Path.DirectorySeparatorChar);
+            var fb = Path.GetFullPath(b).TrimEnd(Path.DirectorySeparatorChar);
+            var comparison = Path.DirectorySeparatorChar == '\\' ? StringComparison.OrdinalIgnoreCase : StringComparison.Ordinal;
+            return string.Equals(fa, fb, comparison);
+        }
+    }
+}

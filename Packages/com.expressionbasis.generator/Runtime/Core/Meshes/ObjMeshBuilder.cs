@@ -1,0 +1,103 @@
+using System.Collections.Generic;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Meshes
+{
+    /// <summary>Accumulates what the reader (or a generator) finds and fans polygons into
+    /// triangles for the math.</summary>
+    internal sealed class ObjMeshBuilder
+    {
+        readonly string _name;
+        readonly List<Vec3> _positions = new List<Vec3>();
+        readonly List<double> _texCoords = new List<double>();
+        readonly List<Vec3> _normals = new List<Vec3>();
+        readonly List<int> _faceStart = new List<int> { 0 };
+        readonly List<int> _cornerP = new List<int>(), _cornerT = new List<int>(), _cornerN = new List<int>();
+        readonly List<int> _faceLine = new List<int>(), _faceMaterial = new List<int>();
+        readonly List<string> _materials = new List<string>();
+        readonly Dictionary<string, int> _materialIndex = new Dictionary<string, int>();
+        int _currentMaterial = -1;
+
+        public ObjMeshBuilder(string name) { _name = name; }
+
+        public int PositionCount => _positions.Count;
+        public int TexCoordCount => _texCoords.Count / 2;
+        public int NormalCount => _normals.Count;
+
+        public void AddPosition(Vec3 p) => _positions.Add(p);
+        public void AddTexCoord(double u, double v) { _texCoords.Add(u); _texCoords.Add(v); }
+        public void AddNormal(Vec3 n) => _normals.Add(n);
+
+        public void UseMaterial(string name)
+        {
+            if (!_materialIndex.TryGetValue(name, out int i))
+            {
+                i = _materials.Count;
+                _materials.Add(name);
+                _materialIndex.Add(name, i);
+            }
+            _currentMaterial = i;
+        }
+
+        public void AddFace(IReadOnlyList<int> positions, IReadOnlyList<int> texCoords, IReadOnlyList<int> normals, int line)
+        {
+            for (int k = 0; k < positions.Count; k++)
+            {
+                _cornerP.Add(positions[k]);
+                _cornerT.Add(texCoords != null ? texCoords[k] : -1);
+                _cornerN.Add(normals != null ? normals[k] : -1);
+            }
+            _faceStart.Add(_cornerP.Count);
+            _faceLine.Add(line);
+            _faceMaterial.Add(_currentMaterial);
+        }
+
+        public void AddCorner(int p, int t, int n) { _cornerP.Add(p); _cornerT.Add(t); _cornerN.Add(n); }
+
+        public void EndFace(int line)
+        {
+            _faceStart.Add(_cornerP.Count);
+            _faceLine.Add(line);
+            _faceMaterial.Add(_currentMaterial);
+        }
+
+        public ObjMesh Build(IReadOnlyList<ObjLine> layout)
+        {
+            var faceStart = _faceStart.ToArray();
+            var cornerP = _cornerP.ToArray();
+            int triangleCount = 0;
+            for (int f = 0; f + 1 < faceStart.Length; f++) triangleCount += faceStart[f + 1] - faceStart[f] - 2;
+            var triangles = new int[3 * triangleCount];
+            var triangleFace = new int[triangleCount];
+            int t = 0;
+            for (int f = 0; f + 1 < faceStart.Length; f++)
+            {
+                int a = faceStart[f];
+                for (int k = a + 1; k + 1 < faceStart[f + 1]; k++, t++)
+                {
+                    triangles[3 * t] = cornerP[a];
+                    triangles[3 * t + 1] = cornerP[k];
+                    triangles[3 * t + 2] = cornerP[k + 1];
+                    triangleFace[t] = f;
+                }
+            }
+            return new ObjMesh
+            {
+                Name = _name,
+                Positions = _positions.ToArray(),
+                TexCoords = _texCoords.ToArray(),
+                Normals = _normals.ToArray(),
+                FaceStart = faceStart,
+                CornerPosition = cornerP,
+                CornerTexCoord = _cornerT.ToArray(),
+                CornerNormal = _cornerN.ToArray(),
+                FaceLine = _faceLine.ToArray(),
+                FaceMaterial = _faceMaterial.ToArray(),
+                Materials = _materials.ToArray(),
+                Triangles = triangles,
+                TriangleFace = triangleFace,
+                Layout = layout,
+            };
+        }
+    }
+}

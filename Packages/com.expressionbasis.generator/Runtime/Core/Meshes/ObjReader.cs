@@ -1,0 +1,250 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using System.Text;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Meshes
+{
+    /// <summary>
+    /// Wavefront OBJ reader. Reads v, vt, vn and f (every index form: v, v/vt, v//vn, v/vt/vn,
+    /// negative indices, triangles, quads, n-gons) and keeps every other statement (o, g, s,
+    /// usemtl, mtllib, comments) for writing back. Numbers are parsed with the invariant culture
+    /// whatever the thread's culture. Hand-written: no NuGet OBJ parser keeps the file's layout for
+    /// round-tripping, and the ICT head's 59 files must parse in well under a second.
+    /// </summary>
+    internal static class ObjReader
+    {
+        public static ObjMesh ReadFile(string path, bool keepLayout)
+        {
+            string text;
+            try
+            {
+                var bytes = File.ReadAllBytes(path);
+                CheckNotBinary(bytes, path);
+                text = DecodeText(bytes);
+            }
+            catch (IOException e)
+            {
+                throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
+            }
+            catch (UnauthorizedAccessException e)
+            {
+                throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
+            }
+            return Parse(text, path, keepLayout);
+        }
+
+        static string DecodeText(byte[] bytes)
+        {
+            int offset = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
+            return Encoding.UTF8.GetString(bytes, offset, bytes.Length - offset);
+        }
+
+        static void CheckNotBinary(byte[] bytes, string name)
+        {
+            int line = 1;
+            for (int i = 0; i < bytes.Length; i++)
+            {
+                byte b = bytes[i];
+                if (b == (byte)'\n') line++;
+                else if (b == 0 || (b < 0x20 && b != (byte)'\t' && b != (byte)'\r' && b != 0x0C))
+                    throw new ObjFormatException(name, line, $"binary data (byte 0x{b:X2} at offset {i}): not an OBJ text file");
+            }
+        }
+
+        public static ObjMesh Parse(string text, string name, bool keepLayout)
+        {
+            if (text.IndexOf('\0') >= 0)
+                throw new ObjFormatException(name, LineOf(text, text.IndexOf('\0')), "binary data (NUL character): not an OBJ text file");
+
+            var b = new ObjMeshBuilder(name);
+            var layout = keepLayout ? new List<ObjLine>() : null;
+            var pending = new List<(int index, int line, char kind)>(); // positive indices checked at the end
+            int pos = 0, lineNo = 0;
+            var joined = new StringBuilder();
+
+            while (pos < text.Length)
+            {
+                // One logical line: physical lines joined where they end in a backslash.
+                int startLine = lineNo + 1;
+                string logical = null;
+                ReadOnlySpan<char> span;
+                joined.Clear();
+                bool continued;
+                do
+                {
+                    int end = text.IndexOf('\n', pos);
+                    if (end < 0) end = text.Length;
+                    int stop = end;
+                    if (stop > pos && text[stop - 1] == '\r') stop--;
+                    lineNo++;
+                    continued = stop > pos && text[stop - 1] == '\\';
+                    if (continued || joined.Length > 0)
+                    {
+                        joined.Append(text, pos, continued ? stop - pos - 1 : stop - pos);
+                        if (continued) joined.Append(' ');
+                    }
+                    else
+                    {
+                        logical = null;
+                        span = text.AsSpan(pos, stop - pos);
+                        pos = end + 1;
+                        goto Parsed;
+                    }
+                    pos = end + 1;
+                } while (continued && pos <= text.Length);
+                logical = joined.ToString();
+                span = logical.AsSpan();
+            Parsed:
+                ParseLine(span, logical, name, startLine, b, layout, pending);
+            }
+
+            if (b.PositionCount == 0)
+                throw new ObjFormatException(name, Math.Max(1, lineNo), text.Trim().Length == 0
+                    ? "empty file: no vertices and no faces"
+                    : "no vertex positions ('v' lines): not a mesh");
+            var mesh = b.Build(layout);
+            if (mesh.FaceCount == 0)
+                throw new ObjFormatException(name, Math.Max(1, lineNo), "no faces ('f' lines): a mesh needs faces");
+            foreach (var (index, line, kind) in pending)
+            {
+                int count = kind == 'v' ? mesh.Positions.Length : kind == 't' ? mesh.TexCoords.Length / 2 : mesh.Normals.Length;
+                if (index >= count)
+                    throw new ObjFormatException(name, line,
+                        $"face refers to {KindName(kind)} {index + 1}, but the file has only {count}");
+            }
+            return mesh;
+        }
+
+        static string KindName(char kind) => kind == 'v' ? "vertex" : kind == 't' ? "texture coordinate" : "normal";
+
+        static int LineOf(string text, int offset)
+        {
+            int line = 1;
+            for (int i = 0; i < offset; i++) if (text[i] == '\n') line++;
+            return line;
+        }
+
+        static void ParseLine(ReadOnlySpan<char> line, string logical, string name, int lineNo, ObjMeshBuilder b,
+                              List<ObjLine> layout, List<(int, int, char)> pending)
+        {
+            var rest = line.TrimStart();
+            if (rest.Length == 0 || rest[0] == '#')
+            {
+                layout?.Add(new ObjLine(ObjLineKind.Verbatim, -1, logical ?? line.ToString()));
+                return;
+            }
+            var keyword = NextToken(ref rest);
+            if (keyword.SequenceEqual("v".AsSpan()))
+            {
+                double x = ReadNumber(ref rest, name, lineNo, "vertex position x");
+                double y = ReadNumber(ref rest, name, lineNo, "vertex position y");
+                double z = ReadNumber(ref rest, name, lineNo, "vertex position z");
+                var extra = rest.TrimEnd();
+                layout?.Add(new ObjLine(ObjLineKind.Position, b.PositionCount, extra.Length > 0 ? extra.ToString() : null));
+                b.AddPosition(new Vec3(x, y, z));
+            }
+            else if (keyword.SequenceEqual("vt".AsSpan()))
+            {
+                double u = ReadNumber(ref rest, name, lineNo, "texture coordinate u");
+                double v = rest.TrimStart().Length > 0 ? ReadNumber(ref rest, name, lineNo, "texture coordinate v") : 0;
+                layout?.Add(new ObjLine(ObjLineKind.Verbatim, -1, logical ?? line.ToString()));
+                b.AddTexCoord(u, v);
+            }
+            else if (keyword.SequenceEqual("vn".AsSpan()))
+            {
+                double x = ReadNumber(ref rest, name, lineNo, "normal x");
+                double y = ReadNumber(ref rest, name, lineNo, "normal y");
+                double z = ReadNumber(ref rest, name, lineNo, "normal z");
+                layout?.Add(new ObjLine(ObjLineKind.Normal, b.NormalCount, null));
+                b.AddNormal(new Vec3(x, y, z));
+            }
+            else if (keyword.SequenceEqual("f".AsSpan()))
+            {
+                ParseFace(rest, name, lineNo, b, pending);
+                layout?.Add(new ObjLine(ObjLineKind.Verbatim, -1, logical ?? line.ToString()));
+            }
+            else
+            {
+                if (keyword.SequenceEqual("usemtl".AsSpan())) b.UseMaterial(rest.Trim().ToString());
+                layout?.Add(new ObjLine(ObjLineKind.Verbatim, -1, logical ?? line.ToString()));
+            }
+        }
+
+        static void ParseFace(ReadOnlySpan<char> rest, string name, int lineNo, ObjMeshBuilder b, List<(int, int, char)> pending)
+        {
+            int corners = 0;
+            bool? hasT = null, hasN = null;
+            while (true)
+            {
+                var token = NextToken(ref rest);
+                if (token.Length == 0) break;
+                int s1 = token.IndexOf('/');
+                var pv = s1 < 0 ? token : token.Slice(0, s1);
+                ReadOnlySpan<char> pt = default, pn = default;
+                if (s1 >= 0)
+                {
+                    var after = token.Slice(s1 + 1);
+                    int s2 = after.IndexOf('/');
+                    pt = s2 < 0 ? after : after.Slice(0, s2);
+                    if (s2 >= 0) pn = after.Slice(s2 + 1);
+                }
+                int v = ResolveIndex(pv, b.PositionCount, name, lineNo, 'v', token, pending);
+                int t = pt.Length > 0 ? ResolveIndex(pt, b.TexCoordCount, name, lineNo, 't', token, pending) : -1;
+                int n = pn.Length > 0 ? ResolveIndex(pn, b.NormalCount, name, lineNo, 'n', token, pending) : -1;
+                if (hasT == null) { hasT = t >= 0; hasN = n >= 0; }
+                else if (hasT != (t >= 0) || hasN != (n >= 0))
+                    throw new ObjFormatException(name, lineNo, $"face corner '{token.ToString()}' uses another index form than the face's first corner");
+                b.AddCorner(v, t, n);
+                corners++;
+            }
+            if (corners < 3)
+                throw new ObjFormatException(name, lineNo, $"face has {corners} vertex{(corners == 1 ? "" : "es")}; a face needs at least 3");
+            b.EndFace(lineNo);
+        }
+
+        static int ResolveIndex(ReadOnlySpan<char> s, int countSoFar, string name, int lineNo, char kind,
+                                ReadOnlySpan<char> token, List<(int, int, char)> pending)
+        {
+            if (!int.TryParse(s, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int i))
+                throw new ObjFormatException(name, lineNo, $"malformed {KindName(kind)} index '{s.ToString()}' in face corner '{token.ToString()}'");
+            if (i == 0)
+                throw new ObjFormatException(name, lineNo, $"{KindName(kind)} index 0 in face corner '{token.ToString()}': OBJ indices start at 1 (or count back from -1)");
+            if (i < 0)
+            {
+                int r = countSoFar + i;
+                if (r < 0)
+                    throw new ObjFormatException(name, lineNo,
+                        $"relative {KindName(kind)} index {i} in face corner '{token.ToString()}' reaches before the first {KindName(kind)} ({countSoFar} defined so far)");
+                return r;
+            }
+            if (i > countSoFar) pending.Add((i - 1, lineNo, kind));
+            return i - 1;
+        }
+
+        static ReadOnlySpan<char> NextToken(ref ReadOnlySpan<char> s)
+        {
+            int i = 0;
+            while (i < s.Length && char.IsWhiteSpace(s[i])) i++;
+            int j = i;
+            while (j < s.Length && !char.IsWhiteSpace(s[j])) j++;
+            var token = s.Slice(i, j - i);
+            s = s.Slice(j);
+            return token;
+        }
+
+        static double ReadNumber(ref ReadOnlySpan<char> rest, string name, int lineNo, string what)
+        {
+            var token = NextToken(ref rest);
+            if (token.Length == 0)
+                throw new ObjFormatException(name, lineNo, $"missing {what}");
+            if (!double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double value))
+                throw new ObjFormatException(name, lineNo, $"malformed number '{token.ToString()}' in {what}");
+            if (double.IsNaN(value) || double.IsInfinity(value))
+                throw new ObjFormatException(name, lineNo, $"{what} is '{token.ToString()}': numbers must be finite");
+            return value;
+        }
+    }
+}

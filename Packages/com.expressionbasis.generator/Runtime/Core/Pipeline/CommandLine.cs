@@ -1,0 +1,193 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using System.IO;
+using ExpressionBasis.IO;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Samples;
+
+namespace ExpressionBasis.Pipeline
+{
+    /// <summary>
+    /// The `expression-basis` command line, in the core so that the .NET program and Unity's
+    /// batch-mode entry point parse the same options and return the same exit codes.
+    /// </summary>
+    public static class CommandLine
+    {
+        public const string GenerateUsage =
+@"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
+                                [--markers M.json | --map map.json] [--no-pin] [--pin-tolerance F]
+                                [--no-align] [--report R.json] [--gltf G.gltf] [--quiet]
+
+Gives the target neutral the source's expressions by deformation transfer and writes
+DIR/<shape>.obj for each source shape (named by the file's stem).
+
+  --source-neutral S.obj   the source (template) face at rest
+  --source-shapes PATH     a file, a folder (every .obj in it) or a glob (*, ?, **); repeatable,
+                           and several paths may follow one flag
+  --target-neutral T.obj   the new character's neutral face
+  --out DIR                output folder (created if needed; inputs are never overwritten)
+  --markers M.json         correspondence markers, when the meshes differ in topology
+  --map map.json           a saved triangle map (from `expression-basis correspond`)
+  --no-pin                 do not hold still vertices at the target neutral
+  --pin-tolerance F        a vertex is still if no expression moves it more than F × the
+                           source's bounding-box diagonal (default 1e-6)
+  --no-align               do not align the source to the target (similarity transform)
+  --report R.json          write a JSON report (per-shape displacement and residual, timings)
+  --gltf G.gltf            also write a glTF 2.0 file with one morph target per expression
+  --quiet                  no progress on stderr
+
+With no arguments, runs on the project's own procedural sample and says where it wrote it.
+Exit codes: 0 success, 2 usage error, 3 bad input, 1 anything else.";
+
+        public const string MainUsage =
+@"usage: expression-basis <command> [options]
+
+commands:
+  generate    transfer the source's expressions onto a target face (try it with no arguments)
+  correspond  compute and save the triangle map between meshes of different topology
+  bench       time each phase of generate, or the ICT Face Model (--ict DIR)
+
+`expression-basis <command> --help` describes a command.";
+
+        /// <summary>Runs a command; returns its exit code. Progress goes to <paramref name="err"/>.</summary>
+        public static int Run(string[] args, TextWriter output, TextWriter err)
+        {
+            try
+            {
+                if (args.Length == 0 || IsHelp(args[0]))
+                {
+                    output.WriteLine(MainUsage);
+                    return args.Length == 0 ? ExitCode.Usage : ExitCode.Success;
+                }
+                var rest = new ArraySegment<string>(args, 1, args.Length - 1);
+                switch (args[0])
+                {
+                    case "generate":
+                        if (rest.Count == 1 && IsHelp(rest[0])) { output.WriteLine(GenerateUsage); return ExitCode.Success; }
+                        return rest.Count == 0 ? GenerateSample(output, err) : Generate(ParseGenerate(rest), output, err);
+                    default:
+                        throw new UsageException($"unknown command '{args[0]}'\n\n{MainUsage}");
+                }
+            }
+            catch (Exception e)
+            {
+                return Report(e, err);
+            }
+        }
+
+        /// <summary>Prints an exception as a one-line error and maps it to an exit code.</summary>
+        public static int Report(Exception e, TextWriter err)
+        {
+            if (e is AggregateException a && a.InnerExceptions.Count > 0) e = a.Flatten().InnerExceptions[0];
+            switch (e)
+            {
+                case UsageException u:
+                    err.WriteLine("error: " + u.Message);
+                    return ExitCode.Usage;
+                case ObjFormatException o:
+                    err.WriteLine("error: " + o.Message);
+                    return ExitCode.BadInput;
+                case InputException i:
+                    err.WriteLine("error: " + i.Message);
+                    return ExitCode.BadInput;
+                case OperationCanceledException _:
+                    err.WriteLine("cancelled: nothing half-written was left behind");
+                    return ExitCode.Failure;
+                default:
+                    err.WriteLine("error: " + e.Message);
+                    return ExitCode.Failure;
+            }
+        }
+
+        static bool IsHelp(string a) => a == "--help" || a == "-h" || a == "help";
+
+        public static int Generate(GenerateOptions options, TextWriter output, TextWriter err)
+        {
+            var job = new GenerateJob(options) { Log = options.Quiet ? TextWriter.Null : err };
+            job.Run();
+            output.WriteLine($"wrote {job.ShapeNames.Count} expressions to {Path.GetFullPath(options.OutputFolder)}");
+            if (options.ReportPath != null) output.WriteLine($"report: {Path.GetFullPath(options.ReportPath)}");
+            return ExitCode.Success;
+        }
+
+        /// <summary>`generate` with no arguments: write the procedural sample, then transfer it.</summary>
+        static int GenerateSample(TextWriter output, TextWriter err)
+        {
+            var root = Path.GetFullPath("expression-basis-sample");
+            err.WriteLine($"no arguments: running on the built-in procedural sample in {root}");
+            var input = Path.Combine(root, "input");
+            WriteSample(input);
+            var options = new GenerateOptions
+            {
+                SourceNeutral = Path.Combine(input, "source_neutral.obj"),
+                TargetNeutral = Path.Combine(input, "target_neutral.obj"),
+                OutputFolder = Path.Combine(root, "output"),
+                ReportPath = Path.Combine(root, "report.json"),
+                GltfPath = Path.Combine(root, "target_expressions.gltf"),
+            };
+            options.SourceShapes.Add(Path.Combine(input, "source_expressions"));
+            int code = Generate(options, output, err);
+            output.WriteLine($"sample inputs: {input}");
+            output.WriteLine($"glTF with morph targets: {options.GltfPath}");
+            return code;
+        }
+
+        /// <summary>Writes the sample's source neutral, six expressions and target neutral.</summary>
+        public static void WriteSample(string folder)
+        {
+            var src = SampleHead.SourceProportions;
+            AtomicFile.WriteAllText(Path.Combine(folder, "source_neutral.obj"), MeshToString.Write(SampleHead.Neutral(src, "source_neutral"), SampleHead.Neutral(src, "n").Positions));
+            foreach (var e in SampleHead.ExpressionNames)
+            {
+                var mesh = SampleHead.Expression(src, e, e);
+                AtomicFile.WriteAllText(Path.Combine(folder, "source_expressions", e + ".obj"), MeshToString.Write(mesh, mesh.Positions));
+            }
+            var target = SampleHead.Neutral(SampleHead.TargetProportions, "target_neutral");
+            AtomicFile.WriteAllText(Path.Combine(folder, "target_neutral.obj"), MeshToString.Write(target, target.Positions));
+        }
+
+        public static GenerateOptions ParseGenerate(IReadOnlyList<string> args)
+        {
+            var o = new GenerateOptions();
+            for (int i = 0; i < args.Count; i++)
+            {
+                string a = args[i];
+                switch (a)
+                {
+                    case "--source-neutral": o.SourceNeutral = Value(args, ref i); break;
+                    case "--target-neutral": o.TargetNeutral = Value(args, ref i); break;
+                    case "--out": o.OutputFolder = Value(args, ref i); break;
+                    case "--report": o.ReportPath = Value(args, ref i); break;
+                    case "--gltf": o.GltfPath = Value(args, ref i); break;
+                    case "--markers": o.MarkersPath = Value(args, ref i); break;
+                    case "--map": o.MapPath = Value(args, ref i); break;
+                    case "--no-pin": o.Pin = false; break;
+                    case "--no-align": o.Align = false; break;
+                    case "--quiet": o.Quiet = true; break;
+                    case "--pin-tolerance":
+                        var t = Value(args, ref i);
+                        if (!double.TryParse(t, NumberStyles.Float, CultureInfo.InvariantCulture, out double tol))
+                            throw new UsageException($"--pin-tolerance '{t}' is not a number");
+                        o.PinTolerance = tol;
+                        break;
+                    case "--source-shapes":
+                        o.SourceShapes.Add(Value(args, ref i));
+                        while (i + 1 < args.Count && !args[i + 1].StartsWith("--", StringComparison.Ordinal)) o.SourceShapes.Add(args[++i]);
+                        break;
+                    default:
+                        throw new UsageException($"unknown option '{a}' for generate (see `expression-basis generate --help`)");
+                }
+            }
+            if (o.MarkersPath != null && o.MapPath != null) throw new UsageException("give --markers or --map, not both");
+            return o;
+        }
+
+        public static string Value(IReadOnlyList<string> args, ref int i)
+        {
+            if (i + 1 >= args.Count || args[i + 1].StartsWith("--", StringComparison.Ordinal))
+                throw new UsageException($"{args[i]} needs a value");
+            return args[++i];
+        }
+    }
+}

@@ -1,0 +1,162 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using System.Threading;
+using System.Threading.Tasks;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.IO;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Output;
+using ExpressionBasis.Solve;
+
+namespace ExpressionBasis.Pipeline
+{
+    /// <summary>The whole `generate` job: read meshes → correspondence → gradients → solve → write.</summary>
+    public sealed class GenerateJob
+    {
+        public GenerateOptions Options { get; }
+        public TextWriter Log { get; set; } = TextWriter.Null;
+        public CancellationToken Cancel { get; set; }
+
+        /// <summary>Wall-clock seconds of each phase of the last run.</summary>
+        public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
+        public TransferResult Result { get; private set; }
+        public List<string> ShapeNames { get; private set; }
+        public List<string> WrittenFiles { get; } = new List<string>();
+        public ObjMesh Target { get; private set; }
+
+        public GenerateJob(GenerateOptions options) { Options = options; }
+
+        public void Run()
+        {
+            var o = Options;
+            var clock = Stopwatch.StartNew();
+            var total = Stopwatch.StartNew();
+            Check(o);
+            var shapePaths = ShapePaths.Expand(o.SourceShapes)
+                .Where(p => !AtomicFile.SamePath(p, o.SourceNeutral) && !AtomicFile.SamePath(p, o.TargetNeutral))
+                .ToList();
+            if (shapePaths.Count == 0) throw new UsageException("--source-shapes gives no expression besides the neutral meshes");
+            var names = shapePaths.Select(ShapePaths.ShapeName).ToList();
+            var duplicate = names.GroupBy(n => n, StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
+            if (duplicate != null)
+                throw new UsageException($"two source shapes are named '{duplicate.Key}' (outputs are named by the file's stem): " +
+                                         string.Join(", ", shapePaths.Where(p => string.Equals(ShapePaths.ShapeName(p), duplicate.Key, StringComparison.OrdinalIgnoreCase))));
+            var outputs = names.Select(n => Path.Combine(o.OutputFolder, n + ".obj")).ToList();
+            var inputs = new List<string> { o.SourceNeutral, o.TargetNeutral };
+            inputs.AddRange(shapePaths);
+            foreach (var output in outputs.Concat(new[] { o.ReportPath, o.GltfPath }).Where(p => p != null))
+                foreach (var inputPath in inputs)
+                    if (AtomicFile.SamePath(output, inputPath))
+                        throw new UsageException($"output {output} would overwrite the input {inputPath}; choose another --out");
+            ShapeNames = names;
+
+            // Read meshes (both cores: files parse independently).
+            Log.WriteLine($"reading {shapePaths.Count + 2} OBJ files");
+            var shapes = new ObjMesh[shapePaths.Count];
+            ObjMesh sourceNeutral = null, target = null;
+            int read = 0;
+            Parallel.Invoke(new ParallelOptions { CancellationToken = Cancel },
+                () => sourceNeutral = ObjMesh.Read(o.SourceNeutral, keepLayout: false),
+                () => target = ObjMesh.Read(o.TargetNeutral, keepLayout: true),
+                () => Parallel.For(0, shapePaths.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
+                {
+                    shapes[i] = ObjMesh.Read(shapePaths[i], keepLayout: false);
+                    int r = Interlocked.Increment(ref read);
+                    if (r % 16 == 0) Log.WriteLine($"  read {r}/{shapePaths.Count} expressions");
+                }));
+            Target = target;
+            for (int i = 0; i < shapes.Length; i++)
+                if (shapes[i].VertexCount != sourceNeutral.VertexCount)
+                    throw new InputException($"{shapePaths[i]}: has {shapes[i].VertexCount} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; every source shape must share the neutral's vertices");
+            Mark("read", clock);
+
+            var input = new TransferInput
+            {
+                SourceNeutral = sourceNeutral.Positions,
+                SourceTriangles = sourceNeutral.Triangles,
+                SourceShapes = shapes.Select(s => s.Positions).ToList(),
+                TargetNeutral = target.Positions,
+                TargetTriangles = target.Triangles,
+            };
+            if (o.MarkersPath != null || o.MapPath != null)
+                throw new UsageException("--markers and --map (different topologies) are not available in this build");
+            if (target.VertexCount != sourceNeutral.VertexCount)
+                throw new InputException($"{o.TargetNeutral}: has {target.VertexCount} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; meshes of different topology need a correspondence (--markers M.json or --map map.json)");
+            if (!target.Triangles.AsSpan().SequenceEqual(sourceNeutral.Triangles))
+                throw new InputException($"{o.TargetNeutral}: has the source neutral's {target.VertexCount} vertices but other faces (first difference at face line {FirstDifferentFaceLine(target, sourceNeutral)}); meshes of different topology need a correspondence (--markers M.json or --map map.json)");
+            Mark("correspondence", clock);
+
+            Log.WriteLine($"solving {shapes.Length} expressions on {target.VertexCount} vertices, {target.TriangleCount} triangles");
+            var options = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align };
+            int lastPercent = -1;
+            Result = DeformationTransfer.Run(input, options, (phase, f) =>
+            {
+                int percent = (int)(f * 100);
+                if (phase == "source gradients" && percent / 25 != lastPercent / 25) { lastPercent = percent; Log.WriteLine($"  {phase} {percent}%"); }
+                else if (f == 0) Log.WriteLine($"  {phase}");
+            }, Cancel);
+            Timings.AddRange(Result.Timings);
+            clock.Restart();
+            foreach (var shape in Result.Shapes)
+                foreach (var p in shape)
+                    if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");
+
+            // Write: each output whole (temporary file, then rename).
+            Directory.CreateDirectory(o.OutputFolder);
+            Log.WriteLine($"writing {outputs.Count} OBJ files to {o.OutputFolder}");
+            Parallel.For(0, outputs.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
+                AtomicFile.WriteAllText(outputs[i], MeshToString.Write(target, Result.Shapes[i])));
+            WrittenFiles.AddRange(outputs);
+            if (o.GltfPath != null)
+            {
+                AtomicFile.WriteAllText(o.GltfPath, GltfWriter.Write(target, Result.Shapes, names));
+                WrittenFiles.Add(o.GltfPath);
+            }
+            Mark("write", clock);
+            Timings.Add(new KeyValuePair<string, double>("total", total.Elapsed.TotalSeconds));
+
+            if (o.ReportPath != null)
+            {
+                var inputNames = new Dictionary<string, string>
+                {
+                    ["sourceNeutral"] = o.SourceNeutral,
+                    ["targetNeutral"] = o.TargetNeutral,
+                    ["shapes"] = shapePaths.Count.ToString(System.Globalization.CultureInfo.InvariantCulture),
+                    ["pin"] = o.Pin ? "on" : "off",
+                };
+                AtomicFile.WriteAllText(o.ReportPath, TransferReport.ToJson(Result, names, Timings, inputNames, Bounds.Diagonal(target.Positions)));
+                WrittenFiles.Add(o.ReportPath);
+            }
+        }
+
+        void Mark(string phase, Stopwatch clock)
+        {
+            Timings.Add(new KeyValuePair<string, double>(phase, clock.Elapsed.TotalSeconds));
+            clock.Restart();
+            Cancel.ThrowIfCancellationRequested();
+        }
+
+        static int FirstDifferentFaceLine(ObjMesh a, ObjMesh b)
+        {
+            int n = Math.Min(a.TriangleCount, b.TriangleCount);
+            for (int t = 0; t < n; t++)
+                for (int k = 0; k < 3; k++)
+                    if (a.Triangles[3 * t + k] != b.Triangles[3 * t + k]) return a.FaceLine[a.TriangleFace[t]];
+            return a.FaceLine[a.TriangleFace[Math.Max(0, Math.Min(n, a.TriangleCount - 1))]];
+        }
+
+        static void Check(GenerateOptions o)
+        {
+            if (o.SourceNeutral == null) throw new UsageException("--source-neutral is required");
+            if (o.SourceShapes.Count == 0) throw new UsageException("--source-shapes is required");
+            if (o.TargetNeutral == null) throw new UsageException("--target-neutral is required");
+            if (o.OutputFolder == null) throw new UsageException("--out is required");
+            foreach (var f in new[] { o.SourceNeutral, o.TargetNeutral })
+                if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
+            if (!(o.PinTolerance >= 0 && o.PinTolerance < 1)) throw new UsageException("--pin-tolerance must be in [0, 1)");
+        }
+    }
+}

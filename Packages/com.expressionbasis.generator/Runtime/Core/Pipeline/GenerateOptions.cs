@@ -1,0 +1,26 @@
+using System.Collections.Generic;
+
+namespace ExpressionBasis.Pipeline
+{
+    /// <summary>The options of `expression-basis generate`, shared by the command line and the
+    /// Unity batch-mode entry point.</summary>
+    public sealed class GenerateOptions
+    {
+        public string SourceNeutral { get; set; }
+        public List<string> SourceShapes { get; } = new List<string>();
+        public string TargetNeutral { get; set; }
+        public string OutputFolder { get; set; }
+        public bool Pin { get; set; } = true;
+        public double PinTolerance { get; set; } = 1e-6;
+        public bool Align { get; set; } = true;
+        public string ReportPath { get; set; }
+        /// <summary>A glTF 2.0 file with the target and one morph target per expression.</summary>
+        public string GltfPath { get; set; }
+        /// <summary>Correspondence markers (different topologies).</summary>
+        public string MarkersPath { get; set; }
+        /// <summary>A saved triangle map (different topologies).</summary>
+        public string MapPath { get; set; }
+        /// <summary>Print progress on stderr.</summary>
+        public bool Quiet { get; set; }
+    }
+}

@@ -1,0 +1,224 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Threading;
+using System.Threading.Tasks;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Gradients;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>
+    /// Deformation transfer (algorithm.md §1–5): gives the target the source's expressions.
+    /// Source gradients (eq. 1) are expressed in the target's frame, matched through M (eq. 6),
+    /// and the target vertices solved by least squares (eq. 9/10) from one factorization of
+    /// Gᵀ G for all expressions.
+    /// </summary>
+    public static class DeformationTransfer
+    {
+        /// <summary>Called with a phase name and a fraction in [0, 1].</summary>
+        public delegate void Progress(string phase, double fraction);
+
+        public static TransferResult Run(TransferInput input, TransferOptions options = null,
+                                         Progress progress = null, CancellationToken cancel = default)
+        {
+            options ??= new TransferOptions();
+            var result = new TransferResult();
+            var clock = Stopwatch.StartNew();
+            void Phase(string name)
+            {
+                result.Timings.Add(new KeyValuePair<string, double>(name, clock.Elapsed.TotalSeconds));
+                clock.Restart();
+                cancel.ThrowIfCancellationRequested();
+            }
+
+            var target = input.TargetNeutral;
+            var source = input.SourceNeutral;
+            var shapes = input.SourceShapes;
+            int nT = target.Length;
+            bool sameTopology = input.Map == null;
+            var map = input.Map ?? TriangleMap.Identity(input.TargetTriangles.Length / 3);
+            var vertices = input.Vertices ?? VertexCorrespondence.Identity(nT);
+            if (sameTopology && (source.Length != nT || input.SourceTriangles.Length != input.TargetTriangles.Length))
+                throw new ArgumentException($"same-topology transfer needs equal meshes: the source has {source.Length} vertices and {input.SourceTriangles.Length / 3} triangles, the target {nT} and {input.TargetTriangles.Length / 3}");
+            double targetDiagonal = Bounds.Diagonal(target);
+            double sourceDiagonal = Bounds.Diagonal(source);
+
+            // Alignment: the similarity from the source neutral onto the target neutral.
+            progress?.Invoke("align", 0);
+            var align = input.Alignment ?? (options.Align && sameTopology
+                ? SimilarityTransform.Fit(source, target)
+                : SimilarityTransform.Identity);
+            result.Alignment = align;
+            var alignedSource = align.Apply(source);
+            Phase("align");
+
+            // Equations (2)–(5) on the target, equation (1)'s V⁻¹ on the source.
+            progress?.Invoke("gradient operator", 0);
+            var op = new TargetGradientOperator(target, input.TargetTriangles, targetDiagonal);
+            var frames = new SourceFrames(source, input.SourceTriangles, sourceDiagonal);
+            result.DegenerateTargetTriangles = op.DegenerateCount;
+            result.DegenerateSourceTriangles = frames.DegenerateCount;
+            var usedPair = new bool[map.Count];
+            var usedTriangle = new bool[op.Valid.Length];
+            for (int p = 0; p < map.Count; p++)
+            {
+                usedPair[p] = op.Valid[map.Target[p]] && frames.Valid[map.Source[p]] && map.Weight[p] > 0;
+                if (usedPair[p]) usedTriangle[map.Target[p]] = true;
+            }
+
+            // Which target vertices are held: still ones (pinning) and one anchor per piece.
+            var sourceMoved = MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal);
+            bool[] still = null;
+            if (options.Pin)
+            {
+                still = new bool[nT];
+                for (int v = 0; v < nT; v++)
+                {
+                    bool s = vertices.Start[v + 1] > vertices.Start[v];
+                    for (int e = vertices.Start[v]; e < vertices.Start[v + 1] && s; e++)
+                        if (vertices.Weight[e] > 0 && sourceMoved[vertices.SourceVertex[e]]) s = false;
+                    still[v] = s;
+                }
+            }
+            var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
+            var localDeformation = LocalDeformations(fixedVertices.Moving, target, input.TargetTriangles, alignedSource,
+                                                     input.SourceTriangles, map, usedPair, sourceDiagonal);
+            result.PinnedCount = fixedVertices.PinnedCount;
+            result.AnchorCount = fixedVertices.AnchorCount;
+            result.IsolatedCount = fixedVertices.IsolatedCount;
+            result.ComponentCount = fixedVertices.ComponentCount;
+
+            var normal = new NormalEquations(op, map, usedPair, fixedVertices);
+            result.FreeVertexCount = normal.FreeCount;
+            Phase("gradient operator");
+
+            progress?.Invoke("factorization", 0);
+            var system = new FactoredSystem(normal.Matrix);
+            result.FactorNonZeros = system.FactorNonZeros;
+            Phase("factorization");
+
+            // Right-hand sides: every expression × 3 coordinates, and the fixed vertices' positions.
+            progress?.Invoke("source gradients", 0);
+            int shapeCount = shapes.Count;
+            var fixedPositions = new Vec3[shapeCount][];
+            var columns = new double[3 * shapeCount][];
+            int done = 0;
+            Parallel.For(0, shapeCount, new ParallelOptions { CancellationToken = cancel }, e =>
+            {
+                var shape = shapes[e];
+                var x = (Vec3[])target.Clone();
+                for (int i = 0; i < fixedVertices.Moving.Length; i++)
+                {
+                    int v = fixedVertices.Moving[i];
+                    var d = align.ApplyToVector(vertices.Sample(v, s => shape[s] - source[s]));
+                    x[v] = target[v] + localDeformation[i] * d;
+                }
+                fixedPositions[e] = x;
+                var rx = new double[normal.FreeCount];
+                var ry = new double[normal.FreeCount];
+                var rz = new double[normal.FreeCount];
+                normal.AccumulateRightHandSide(op, map, usedPair, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
+                columns[3 * e] = rx;
+                columns[3 * e + 1] = ry;
+                columns[3 * e + 2] = rz;
+                progress?.Invoke("source gradients", Interlocked.Increment(ref done) / (double)shapeCount);
+            });
+            Phase("source gradients");
+
+            progress?.Invoke("solve", 0);
+            system.SolveInPlace(columns);
+            Phase("solve");
+
+            // Assemble the outputs and measure them.
+            result.Shapes = new Vec3[shapeCount][];
+            result.Statistics = new ShapeStatistics[shapeCount];
+            Parallel.For(0, shapeCount, e =>
+            {
+                var x = fixedPositions[e];
+                for (int v = 0; v < nT; v++)
+                {
+                    int c = normal.Column[v];
+                    if (c >= 0) x[v] = new Vec3(columns[3 * e][c], columns[3 * e + 1][c], columns[3 * e + 2][c]);
+                }
+                result.Shapes[e] = x;
+                result.Statistics[e] = Measure(x, target, op, map, usedPair, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
+            });
+            Phase("measure");
+            return result;
+        }
+
+        /// <summary>Source vertices that some expression moves by more than <paramref name="tolerance"/>.</summary>
+        public static bool[] MovedVertices(Vec3[] neutral, IReadOnlyList<Vec3[]> shapes, double tolerance)
+        {
+            var moved = new bool[neutral.Length];
+            double t2 = tolerance * tolerance;
+            foreach (var shape in shapes)
+                for (int v = 0; v < neutral.Length; v++)
+                    if (!moved[v] && (shape[v] - neutral[v]).LengthSquared > t2) moved[v] = true;
+            return moved;
+        }
+
+        /// <summary>
+        /// For each anchor or isolated vertex, the local deformation F from the aligned source
+        /// neutral to the target neutral: the mean of V_t V_s⁻¹ (equation (1)'s frames) over the
+        /// used pairs whose target triangle touches the vertex. The vertex's displacement is then
+        /// F times the source's (aligned) displacement, so a scaled target gets scaled motion.
+        /// </summary>
+        static Mat3[] LocalDeformations(int[] moving, Vec3[] target, int[] targetTriangles, Vec3[] alignedSource,
+                                        int[] sourceTriangles, TriangleMap map, bool[] usedPair, double sourceDiagonal)
+        {
+            var result = new Mat3[moving.Length];
+            if (moving.Length == 0) return result;
+            var slot = new Dictionary<int, int>();
+            for (int i = 0; i < moving.Length; i++) slot[moving[i]] = i;
+            var sum = new Mat3[moving.Length];
+            var count = new int[moving.Length];
+            for (int p = 0; p < map.Count; p++)
+            {
+                if (!usedPair[p]) continue;
+                int t = map.Target[p];
+                for (int k = 0; k < 3; k++)
+                {
+                    if (!slot.TryGetValue(targetTriangles[3 * t + k], out int i)) continue;
+                    var vs = SourceGradient.Frame(alignedSource, sourceTriangles, map.Source[p]);
+                    if (!vs.TryInvert(out var inv)) continue;
+                    sum[i] += SourceGradient.Frame(target, targetTriangles, t) * inv;
+                    count[i]++;
+                }
+            }
+            for (int i = 0; i < moving.Length; i++)
+                result[i] = count[i] > 0 ? (1.0 / count[i]) * sum[i] : Mat3.Identity;
+            return result;
+        }
+
+        static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, bool[] usedPair,
+                                       Func<int, Mat3> sourceGradient)
+        {
+            double max = 0, sum = 0;
+            for (int v = 0; v < x.Length; v++)
+            {
+                double d = (x[v] - target[v]).Length;
+                sum += d;
+                if (d > max) max = d;
+            }
+            double residual = 0, change = 0;
+            for (int p = 0; p < map.Count; p++)
+            {
+                if (!usedPair[p]) continue;
+                int t = map.Target[p];
+                var projection = op.Apply(t, target); // P_t = W W⁺: the target plane's projection
+                var wanted = sourceGradient(map.Source[p]) * projection;
+                residual += map.Weight[p] * (op.Apply(t, x) - wanted).FrobeniusSquared;
+                change += map.Weight[p] * (wanted - projection).FrobeniusSquared;
+            }
+            return new ShapeStatistics
+            {
+                MaxDisplacement = max,
+                MeanDisplacement = x.Length > 0 ? sum / x.Length : 0,
+                GradientResidual = change > 0 ? Math.Sqrt(residual / change) : Math.Sqrt(residual),
+            };
+        }
+    }
+}

@@ -1,0 +1,105 @@
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Gradients;
+using CSparse;
+using CSparse.Storage;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>
+    /// Equations (9)/(10) as normal equations over the free vertices: (Gᵀ G)_ff x_f = G_fᵀ b − (Gᵀ G)_fp x_p.
+    /// Built per triangle pair from the local 3×3 block K_kl = w gₖ·gₗ, never forming G itself.
+    /// The matrix depends on the target neutral, M and the fixed set only, never on the expression.
+    /// </summary>
+    public sealed class NormalEquations
+    {
+        /// <summary>Column of each target vertex among the unknowns, −1 where it is fixed.</summary>
+        public int[] Column { get; }
+        public int FreeCount { get; }
+        /// <summary>Upper triangle of (Gᵀ G)_ff, column-compressed, as CSparse's Cholesky takes it.</summary>
+        public CompressedColumnStorage<double> Matrix { get; }
+
+        public NormalEquations(TargetGradientOperator op, TriangleMap map, bool[] usedPair, FixedVertices fixedVertices)
+        {
+            int n = op.VertexCount;
+            Column = new int[n];
+            int free = 0;
+            for (int v = 0; v < n; v++) Column[v] = fixedVertices.IsFixed(v) ? -1 : free++;
+            FreeCount = free;
+            int pairs = 0;
+            for (int p = 0; p < map.Count; p++) if (usedPair[p]) pairs++;
+            var coo = new CoordinateStorage<double>(free, free, 6 * pairs + free);
+            var tri = op.Triangles;
+            for (int p = 0; p < map.Count; p++)
+            {
+                if (!usedPair[p]) continue;
+                int t = map.Target[p];
+                double w = map.Weight[p];
+                for (int k = 0; k < 3; k++)
+                {
+                    int ck = Column[tri[3 * t + k]];
+                    if (ck < 0) continue;
+                    var gk = op.G[3 * t + k];
+                    for (int l = 0; l < 3; l++)
+                    {
+                        int cl = Column[tri[3 * t + l]];
+                        if (cl < ck) continue; // upper triangle only (fixed columns are −1)
+                        coo.At(ck, cl, w * Vec3.Dot(gk, op.G[3 * t + l]));
+                    }
+                }
+            }
+            Matrix = CompressedColumnStorage<double>.OfIndexed(coo, false);
+        }
+
+        /// <summary>
+        /// Adds one expression's right-hand side for the three coordinates into rhs[0..2] (length
+        /// FreeCount each): Σ over pairs of w gₖ · (row c of S), minus the coupling to fixed
+        /// vertices at positions <paramref name="x"/>.
+        /// </summary>
+        public void AccumulateRightHandSide(TargetGradientOperator op, TriangleMap map, bool[] usedPair,
+                                            System.Func<int, Mat3> sourceGradient, Vec3[] x,
+                                            double[] rx, double[] ry, double[] rz)
+        {
+            var tri = op.Triangles;
+            for (int p = 0; p < map.Count; p++)
+            {
+                if (!usedPair[p]) continue;
+                int t = map.Target[p];
+                double w = map.Weight[p];
+                var s = sourceGradient(map.Source[p]);
+                Vec3 s0 = s.Row(0), s1 = s.Row(1), s2 = s.Row(2);
+                int v0 = tri[3 * t], v1 = tri[3 * t + 1], v2 = tri[3 * t + 2];
+                int c0 = Column[v0], c1 = Column[v1], c2 = Column[v2];
+                Vec3 g0 = op.G[3 * t], g1 = op.G[3 * t + 1], g2 = op.G[3 * t + 2];
+                if (c0 >= 0) Add(rx, ry, rz, c0, w, g0, s0, s1, s2);
+                if (c1 >= 0) Add(rx, ry, rz, c1, w, g1, s0, s1, s2);
+                if (c2 >= 0) Add(rx, ry, rz, c2, w, g2, s0, s1, s2);
+                if (c0 >= 0 && c1 >= 0 && c2 >= 0) continue;
+                // Move the fixed vertices' columns to the right-hand side:
+                // for free corner k, subtract Σ over fixed corners l of w (gₖ·gₗ) xₗ.
+                for (int k = 0; k < 3; k++)
+                {
+                    int ck = Column[tri[3 * t + k]];
+                    if (ck < 0) continue;
+                    var gk = op.G[3 * t + k];
+                    for (int l = 0; l < 3; l++)
+                    {
+                        int vl = tri[3 * t + l];
+                        if (Column[vl] >= 0) continue;
+                        double kl = w * Vec3.Dot(gk, op.G[3 * t + l]);
+                        rx[ck] -= kl * x[vl].X;
+                        ry[ck] -= kl * x[vl].Y;
+                        rz[ck] -= kl * x[vl].Z;
+                    }
+                }
+            }
+        }
+
+        static void Add(double[] rx, double[] ry, double[] rz, int c, double w, Vec3 g, Vec3 s0, Vec3 s1, Vec3 s2)
+        {
+            rx[c] += w * Vec3.Dot(g, s0);
+            ry[c] += w * Vec3.Dot(g, s1);
+            rz[c] += w * Vec3.Dot(g, s2);
+        }
+    }
+}

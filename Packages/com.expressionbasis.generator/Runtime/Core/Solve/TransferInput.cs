@@ -1,0 +1,24 @@
+using System.Collections.Generic;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>Everything the solve needs, already read: positions and triangles only.</summary>
+    public sealed class TransferInput
+    {
+        public Vec3[] SourceNeutral { get; set; }
+        public int[] SourceTriangles { get; set; }
+        public IReadOnlyList<Vec3[]> SourceShapes { get; set; }
+        public Vec3[] TargetNeutral { get; set; }
+        public int[] TargetTriangles { get; set; }
+
+        /// <summary>M; null means the identity (same topology).</summary>
+        public TriangleMap Map { get; set; }
+        /// <summary>Where each target vertex sits on the source; null means vertex i ↔ vertex i.</summary>
+        public VertexCorrespondence Vertices { get; set; }
+        /// <summary>Source-to-target alignment; null means fit it over corresponding vertices
+        /// (or use the identity when <see cref="TransferOptions.Align"/> is off).</summary>
+        public SimilarityTransform Alignment { get; set; }
+    }
+}

@@ -1,0 +1,15 @@
+namespace ExpressionBasis.Solve
+{
+    public sealed class TransferOptions
+    {
+        /// <summary>Hold the vertices that no source expression moves at the target neutral.</summary>
+        public bool Pin { get; set; } = true;
+
+        /// <summary>A source vertex counts as moved when some expression displaces it by more than
+        /// this fraction of the source neutral's bounding-box diagonal.</summary>
+        public double PinTolerance { get; set; } = 1e-6;
+
+        /// <summary>Align the source neutral to the target with a similarity transform first.</summary>
+        public bool Align { get; set; } = true;
+    }
+}

@@ -1,0 +1,33 @@
+using System.Collections.Generic;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Solve
+{
+    public sealed class ShapeStatistics
+    {
+        /// <summary>Largest and mean distance of the output's vertices from the target neutral.</summary>
+        public double MaxDisplacement { get; set; }
+        public double MeanDisplacement { get; set; }
+        /// <summary>sqrt(Σ‖T_t − S_s P_t‖² / Σ‖S_s P_t − P_t‖²) over M: how much of the source's
+        /// in-plane gradient change the output fails to reproduce (0 = all of it).</summary>
+        public double GradientResidual { get; set; }
+    }
+
+    public sealed class TransferResult
+    {
+        public Vec3[][] Shapes { get; set; }
+        public ShapeStatistics[] Statistics { get; set; }
+        public SimilarityTransform Alignment { get; set; }
+        public int FreeVertexCount { get; set; }
+        public int PinnedCount { get; set; }
+        public int AnchorCount { get; set; }
+        public int IsolatedCount { get; set; }
+        public int ComponentCount { get; set; }
+        public int DegenerateTargetTriangles { get; set; }
+        public int DegenerateSourceTriangles { get; set; }
+        public int FactorNonZeros { get; set; }
+        /// <summary>Seconds per phase, in the order they ran.</summary>
+        public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
+    }
+}

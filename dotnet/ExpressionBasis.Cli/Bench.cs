@@ -1,0 +1,137 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using ExpressionBasis.IO;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Pipeline;
+using ExpressionBasis.Solve;
+
+namespace ExpressionBasis.Cli
+{
+    /// <summary>
+    /// `expression-basis bench`: times each phase of generate and the peak memory, and, in the
+    /// same run and on the same input, a reference strategy that factors Gᵀ G once per
+    /// expression (as published implementations do), so the ratio is measured, not quoted.
+    /// </summary>
+    public static class Bench
+    {
+        public const string Usage =
+@"usage: expression-basis bench [generate's arguments]
+       expression-basis bench --ict DIR [--no-reference]
+
+Runs generate and prints the time of each phase (read, gradient operator, factorization,
+solve, write) and the peak memory. --ict DIR runs the ICT Face Model from DIR: its 57
+expression meshes of the generic neutral onto neutral + Σ wᵢ (identityᵢ − neutral) over
+identity000–009 with fixed seeded weights. Unless --no-reference, it then times a
+per-expression factorization on the same input for comparison.";
+
+        public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err)
+        {
+            try
+            {
+                if (args.Count == 1 && (args[0] == "--help" || args[0] == "-h")) { output.WriteLine(Usage); return 0; }
+                bool reference = !args.Contains("--no-reference");
+                var rest = args.Where(a => a != "--no-reference").ToList();
+                GenerateOptions options;
+                string temp = null;
+                if (rest.Count >= 1 && rest[0] == "--ict")
+                {
+                    if (rest.Count != 2) throw new UsageException("--ict needs the folder of the ICT Face Model");
+                    temp = Path.Combine(Path.GetTempPath(), "expression-basis-bench-" + Guid.NewGuid().ToString("N").Substring(0, 8));
+                    options = IctOptions(rest[1], temp, err);
+                }
+                else options = CommandLine.ParseGenerate(rest);
+                options.Quiet = true;
+                try
+                {
+                    return Measure(options, reference, output);
+                }
+                finally
+                {
+                    if (temp != null) try { Directory.Delete(temp, true); } catch (IOException) { }
+                }
+            }
+            catch (Exception e)
+            {
+                return CommandLine.Report(e, err);
+            }
+        }
+
+        static GenerateOptions IctOptions(string ict, string temp, TextWriter err)
+        {
+            if (!File.Exists(Path.Combine(ict, "generic_neutral_mesh.obj")))
+                throw new UsageException($"{ict}: no generic_neutral_mesh.obj: not the ICT Face Model folder");
+            var exclude = new HashSet<string>(StringComparer.Ordinal) { "generic_neutral_mesh" };
+            for (int i = 0; i < 10; i++) exclude.Add($"identity{i:000}");
+            var shapes = Directory.GetFiles(ict, "*.obj").Where(f => !exclude.Contains(Path.GetFileNameWithoutExtension(f)))
+                                  .OrderBy(f => f, StringComparer.Ordinal).ToList();
+            err.WriteLine($"ICT: building the seeded identity target (weights {string.Join(", ", IctTarget.Weights(10).Select(w => w.ToString("F3", System.Globalization.CultureInfo.InvariantCulture)))})");
+            var target = IctTarget.Build(ict);
+            var targetPath = Path.Combine(temp, "ict_target_neutral.obj");
+            AtomicFile.WriteAllText(targetPath, MeshToString.Write(target, target.Positions));
+            var o = new GenerateOptions
+            {
+                SourceNeutral = Path.Combine(ict, "generic_neutral_mesh.obj"),
+                TargetNeutral = targetPath,
+                OutputFolder = Path.Combine(temp, "out"),
+            };
+            o.SourceShapes.AddRange(shapes);
+            return o;
+        }
+
+        static int Measure(GenerateOptions options, bool reference, TextWriter output)
+        {
+            // Warm-up on the same input so that JIT compilation is not counted as work.
+            var warm = new GenerateJob(options);
+            warm.Run();
+            var job = new GenerateJob(options);
+            var wall = Stopwatch.StartNew();
+            job.Run();
+            wall.Stop();
+            var r = job.Result;
+            var t = job.Timings.ToDictionary(kv => kv.Key, kv => kv.Value);
+            double Get(string k) => t.TryGetValue(k, out var v) ? v : 0;
+            output.WriteLine($"mesh: {job.Target.VertexCount} vertices, {job.Target.TriangleCount} triangles, {r.ComponentCount} pieces; {job.ShapeNames.Count} expressions ({3 * job.ShapeNames.Count} right-hand sides)");
+            output.WriteLine($"fixed: {r.PinnedCount} pinned, {r.AnchorCount} anchors, {r.IsolatedCount} isolated; {r.FreeVertexCount} unknowns; factor nnz {r.FactorNonZeros}");
+            output.WriteLine($"cores: {Environment.ProcessorCount}");
+            output.WriteLine("phase                 seconds");
+            foreach (var kv in job.Timings) output.WriteLine($"  {kv.Key,-20}{kv.Value,8:F3}");
+            double linear = Get("gradient operator") + Get("factorization") + Get("source gradients") + Get("solve");
+            output.WriteLine($"operator + factorization + right-hand sides + solve: {linear:F3} s");
+            output.WriteLine($"whole generate (read, solve, write): {wall.Elapsed.TotalSeconds:F3} s");
+            var process = Process.GetCurrentProcess();
+            output.WriteLine($"peak memory (working set): {process.PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
+            if (reference)
+            {
+                double perShape = ReferencePerShapeFactorization(job, options);
+                double ours = Get("factorization") + Get("solve");
+                output.WriteLine($"reference (factor once per expression): {perShape:F3} s for factorization + solve; ours {ours:F3} s; ratio {perShape / Math.Max(ours, 1e-9):F1}x");
+            }
+            return 0;
+        }
+
+        /// <summary>The published strategy: factor the same matrix again for each expression.</summary>
+        static double ReferencePerShapeFactorization(GenerateJob job, GenerateOptions options)
+        {
+            var source = ObjMesh.Read(options.SourceNeutral, keepLayout: false);
+            var target = job.Target;
+            var shapePaths = ShapePaths.Expand(options.SourceShapes).Where(p => !AtomicFile.SamePath(p, options.SourceNeutral) && !AtomicFile.SamePath(p, options.TargetNeutral)).ToList();
+            var shapes = shapePaths.Select(p => ObjMesh.Read(p, keepLayout: false).Positions).ToList();
+            var clock = Stopwatch.StartNew();
+            double solveSeconds = 0;
+            foreach (var shape in shapes)
+            {
+                var one = DeformationTransfer.Run(new TransferInput
+                {
+                    SourceNeutral = source.Positions, SourceTriangles = source.Triangles, SourceShapes = new[] { shape },
+                    TargetNeutral = target.Positions, TargetTriangles = target.Triangles,
+                }, new TransferOptions { Pin = options.Pin, PinTolerance = options.PinTolerance, Align = options.Align });
+                foreach (var kv in one.Timings)
+                    if (kv.Key == "factorization" || kv.Key == "solve") solveSeconds += kv.Value;
+            }
+            return solveSeconds;
+        }
+    }
+}
