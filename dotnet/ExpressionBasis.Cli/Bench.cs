@@ -84,8 +84,9 @@ per-expression factorization on the same input for comparison.";
         static int Measure(GenerateOptions options, bool reference, TextWriter output)
         {
             // Warm-up on the same input so that JIT compilation is not counted as work.
-            var warm = new GenerateJob(options);
-            warm.Run();
+            new GenerateJob(options).Run();
+            GC.Collect();
+            GC.WaitForPendingFinalizers();
             var job = new GenerateJob(options);
             var wall = Stopwatch.StartNew();
             job.Run();

@@ -10,7 +10,10 @@ namespace ExpressionBasis.IO
     {
         static readonly Encoding Utf8NoBom = new UTF8Encoding(false);
 
-        public static void WriteAllText(string path, string text)
+        public static void WriteAllText(string path, string text) => Write(path, w => w.Write(text));
+
+        /// <summary>Streams the content through a writer into the temporary file, then renames it.</summary>
+        public static void Write(string path, Action<TextWriter> write)
         {
             var full = Path.GetFullPath(path);
             var dir = Path.GetDirectoryName(full);
@@ -18,7 +21,9 @@ namespace ExpressionBasis.IO
             var temp = Path.Combine(dir ?? ".", "." + Path.GetFileName(full) + "." + Guid.NewGuid().ToString("N").Substring(0, 8) + ".tmp");
             try
             {
-                File.WriteAllText(temp, text, Utf8NoBom);
+                using (var stream = new FileStream(temp, FileMode.CreateNew, FileAccess.Write, FileShare.None, 1 << 16))
+                using (var writer = new StreamWriter(stream, Utf8NoBom, 1 << 16))
+                    write(writer);
                 if (File.Exists(full)) File.Replace(temp, full, null);
                 else File.Move(temp, full);
             }

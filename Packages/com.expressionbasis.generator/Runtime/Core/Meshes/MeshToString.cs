@@ -16,11 +16,32 @@ namespace ExpressionBasis.Meshes
     {
         public static string Write(ObjMesh template, IReadOnlyList<Vec3> positions)
         {
+            var sw = new System.IO.StringWriter(new StringBuilder(48 * (template.VertexCount + template.FaceCount + template.TexCoords.Length / 2) + 1024),
+                                                CultureInfo.InvariantCulture);
+            Write(sw, template, positions);
+            return sw.ToString();
+        }
+
+        /// <summary>Streams the OBJ text to <paramref name="writer"/> (a file needs no whole-file string).</summary>
+        public static void Write(System.IO.TextWriter writer, ObjMesh template, IReadOnlyList<Vec3> positions)
+        {
             if (positions.Count != template.VertexCount)
                 throw new ArgumentException($"{positions.Count} positions for a mesh of {template.VertexCount} vertices");
             var normals = template.Normals.Length > 0 ? RecomputeNormals(template, positions) : template.Normals;
-            var sb = new StringBuilder(64 * (template.VertexCount + template.FaceCount + template.TexCoords.Length / 2) + 1024);
+            var sb = new StringBuilder(1 << 16);
             var buffer = new char[64];
+            var block = new char[1 << 16];
+            void Flush(bool force)
+            {
+                if (!force && sb.Length < 60000) return;
+                for (int start = 0; start < sb.Length; start += block.Length)
+                {
+                    int count = Math.Min(block.Length, sb.Length - start);
+                    sb.CopyTo(start, block, 0, count);
+                    writer.Write(block, 0, count);
+                }
+                sb.Clear();
+            }
             if (template.Layout != null)
             {
                 foreach (var line in template.Layout)
@@ -39,11 +60,11 @@ namespace ExpressionBasis.Meshes
                             break;
                     }
                     sb.Append('\n');
+                    Flush(false);
                 }
-                return sb.ToString();
             }
-            WriteCanonical(sb, template, positions, normals, buffer);
-            return sb.ToString();
+            else WriteCanonical(sb, template, positions, normals, buffer);
+            Flush(true);
         }
 
         /// <summary>Writes a mesh that has no original file layout (one built in code).</summary>

@@ -16,14 +16,32 @@ namespace ExpressionBasis.Meshes
     /// </summary>
     internal static class ObjReader
     {
+        // Per-thread buffers reused across files: a head's 59 files would otherwise allocate
+        // half a gigabyte of short-lived large-object arrays.
+        [ThreadStatic] static byte[] _bytes;
+        [ThreadStatic] static char[] _chars;
+
         public static ObjMesh ReadFile(string path, bool keepLayout)
         {
-            string text;
+            int length;
+            byte[] bytes;
             try
             {
-                var bytes = File.ReadAllBytes(path);
-                CheckNotBinary(bytes, path);
-                text = DecodeText(bytes);
+                using (var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, 1, FileOptions.SequentialScan))
+                {
+                    long size = stream.Length;
+                    if (size > int.MaxValue / 2) throw new ObjFormatException(path, 0, $"is {size} bytes: too large for an OBJ mesh");
+                    length = (int)size;
+                    bytes = _bytes != null && _bytes.Length >= length ? _bytes : (_bytes = new byte[Math.Max(length, 1 << 16)]);
+                    int read = 0;
+                    while (read < length)
+                    {
+                        int r = stream.Read(bytes, read, length - read);
+                        if (r <= 0) break;
+                        read += r;
+                    }
+                    length = read;
+                }
             }
             catch (IOException e)
             {
@@ -33,29 +51,32 @@ namespace ExpressionBasis.Meshes
             {
                 throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
             }
-            return Parse(text, path, keepLayout);
+            CheckNotBinary(bytes, length, path);
+            int offset = length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
+            int charCount = Encoding.UTF8.GetCharCount(bytes, offset, length - offset);
+            var chars = _chars != null && _chars.Length >= charCount ? _chars : (_chars = new char[Math.Max(charCount, 1 << 16)]);
+            Encoding.UTF8.GetChars(bytes, offset, length - offset, chars, 0);
+            return Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout);
         }
 
-        static string DecodeText(byte[] bytes)
-        {
-            int offset = bytes.Length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
-            return Encoding.UTF8.GetString(bytes, offset, bytes.Length - offset);
-        }
-
-        static void CheckNotBinary(byte[] bytes, string name)
+        static void CheckNotBinary(byte[] bytes, int length, string name)
         {
             int line = 1;
-            for (int i = 0; i < bytes.Length; i++)
+            for (int i = 0; i < length; i++)
             {
                 byte b = bytes[i];
+                if (b >= 0x20) continue;
                 if (b == (byte)'\n') line++;
-                else if (b == 0 || (b < 0x20 && b != (byte)'\t' && b != (byte)'\r' && b != 0x0C))
+                else if (b != (byte)'\t' && b != (byte)'\r' && b != 0x0C)
                     throw new ObjFormatException(name, line, $"binary data (byte 0x{b:X2} at offset {i}): not an OBJ text file");
             }
         }
 
-        public static ObjMesh Parse(string text, string name, bool keepLayout)
+        public static ObjMesh Parse(string text, string name, bool keepLayout) => Parse(text.AsMemory(), name, keepLayout);
+
+        static ObjMesh Parse(ReadOnlyMemory<char> memory, string name, bool keepLayout)
         {
+            var text = memory.Span;
             if (text.IndexOf('\0') >= 0)
                 throw new ObjFormatException(name, LineOf(text, text.IndexOf('\0')), "binary data (NUL character): not an OBJ text file");
 
@@ -75,21 +96,21 @@ namespace ExpressionBasis.Meshes
                 bool continued;
                 do
                 {
-                    int end = text.IndexOf('\n', pos);
-                    if (end < 0) end = text.Length;
+                    int end = text.Slice(pos).IndexOf('\n');
+                    end = end < 0 ? text.Length : pos + end;
                     int stop = end;
                     if (stop > pos && text[stop - 1] == '\r') stop--;
                     lineNo++;
                     continued = stop > pos && text[stop - 1] == '\\';
                     if (continued || joined.Length > 0)
                     {
-                        joined.Append(text, pos, continued ? stop - pos - 1 : stop - pos);
+                        joined.Append(text.Slice(pos, continued ? stop - pos - 1 : stop - pos));
                         if (continued) joined.Append(' ');
                     }
                     else
                     {
                         logical = null;
-                        span = text.AsSpan(pos, stop - pos);
+                        span = text.Slice(pos, stop - pos);
                         pos = end + 1;
                         goto Parsed;
                     }
@@ -102,7 +123,7 @@ namespace ExpressionBasis.Meshes
             }
 
             if (b.PositionCount == 0)
-                throw new ObjFormatException(name, Math.Max(1, lineNo), text.Trim().Length == 0
+                throw new ObjFormatException(name, Math.Max(1, lineNo), text.Trim().IsEmpty
                     ? "empty file: no vertices and no faces"
                     : "no vertex positions ('v' lines): not a mesh");
             var mesh = b.Build(layout);
@@ -120,7 +141,7 @@ namespace ExpressionBasis.Meshes
 
         static string KindName(char kind) => kind == 'v' ? "vertex" : kind == 't' ? "texture coordinate" : "normal";
 
-        static int LineOf(string text, int offset)
+        static int LineOf(ReadOnlySpan<char> text, int offset)
         {
             int line = 1;
             for (int i = 0; i < offset; i++) if (text[i] == '\n') line++;
@@ -224,6 +245,68 @@ namespace ExpressionBasis.Meshes
             return i - 1;
         }
 
+        static readonly double[] PowersOf10 =
+        {
+            1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+        };
+
+        /// <summary>
+        /// Clinger's fast path: a decimal with at most 15 significant digits and a power of ten
+        /// within 10^±22 is m × 10^e or m / 10^−e, one correctly rounded IEEE operation on two exact
+        /// doubles, hence exactly what double.Parse returns. Everything else (more digits, other
+        /// syntax, errors) goes to double.Parse. Reading the ICT head's 59 files is mostly this.
+        /// </summary>
+        internal static bool TryParseFast(ReadOnlySpan<char> s, out double value)
+        {
+            value = 0;
+            int i = 0, n = s.Length;
+            bool negative = false;
+            if (i < n && (s[i] == '-' || s[i] == '+')) { negative = s[i] == '-'; i++; }
+            ulong mantissa = 0;
+            int significant = 0, exponent = 0, digits = 0;
+            for (; i < n && (uint)(s[i] - '0') <= 9; i++, digits++)
+            {
+                if (mantissa == 0 && s[i] == '0') continue;
+                if (++significant > 15) return false;
+                mantissa = mantissa * 10 + (ulong)(s[i] - '0');
+            }
+            if (i < n && s[i] == '.')
+            {
+                for (i++; i < n && (uint)(s[i] - '0') <= 9; i++, digits++)
+                {
+                    exponent--;
+                    if (mantissa == 0 && s[i] == '0') continue;
+                    if (++significant > 15) return false;
+                    mantissa = mantissa * 10 + (ulong)(s[i] - '0');
+                }
+            }
+            if (digits == 0) return false;
+            if (i < n && (s[i] == 'e' || s[i] == 'E'))
+            {
+                i++;
+                bool negativeExponent = false;
+                if (i < n && (s[i] == '-' || s[i] == '+')) { negativeExponent = s[i] == '-'; i++; }
+                int e = 0, expDigits = 0;
+                for (; i < n && (uint)(s[i] - '0') <= 9; i++, expDigits++)
+                {
+                    if (e > 10000) return false;
+                    e = e * 10 + (s[i] - '0');
+                }
+                if (expDigits == 0) return false;
+                exponent += negativeExponent ? -e : e;
+            }
+            if (i != n) return false;
+            double m = mantissa;
+            if (mantissa == 0) value = 0;
+            else if (exponent == 0) value = m;
+            else if (exponent > 0 && exponent <= 22) value = m * PowersOf10[exponent];
+            else if (exponent < 0 && exponent >= -22) value = m / PowersOf10[-exponent];
+            else return false;
+            if (negative) value = -value;
+            return true;
+        }
+
         static ReadOnlySpan<char> NextToken(ref ReadOnlySpan<char> s)
         {
             int i = 0;
@@ -240,7 +323,8 @@ namespace ExpressionBasis.Meshes
             var token = NextToken(ref rest);
             if (token.Length == 0)
                 throw new ObjFormatException(name, lineNo, $"missing {what}");
-            if (!double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double value))
+            if (!TryParseFast(token, out double value) &&
+                !double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out value))
                 throw new ObjFormatException(name, lineNo, $"malformed number '{token.ToString()}' in {what}");
             if (double.IsNaN(value) || double.IsInfinity(value))
                 throw new ObjFormatException(name, lineNo, $"{what} is '{token.ToString()}': numbers must be finite");

@@ -17,7 +17,7 @@ namespace ExpressionBasis.Pipeline
         public const string GenerateUsage =
 @"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
                                 [--markers M.json | --map map.json] [--no-pin] [--pin-tolerance F]
-                                [--no-align] [--report R.json] [--gltf G.gltf] [--quiet]
+                                [--no-align] [--report R.json] [--gltf G.gltf] [--threads N] [--quiet]
 
 Gives the target neutral the source's expressions by deformation transfer and writes
 DIR/<shape>.obj for each source shape (named by the file's stem).
@@ -35,6 +35,7 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --no-align               do not align the source to the target (similarity transform)
   --report R.json          write a JSON report (per-shape displacement and residual, timings)
   --gltf G.gltf            also write a glTF 2.0 file with one morph target per expression
+  --threads N              cores to use (default 0: all)
   --quiet                  no progress on stderr
 
 With no arguments, runs on the project's own procedural sample and says where it wrote it.
@@ -165,6 +166,12 @@ commands:
                     case "--no-pin": o.Pin = false; break;
                     case "--no-align": o.Align = false; break;
                     case "--quiet": o.Quiet = true; break;
+                    case "--threads":
+                        var n = Value(args, ref i);
+                        if (!int.TryParse(n, NumberStyles.None, CultureInfo.InvariantCulture, out int threads) || threads < 0)
+                            throw new UsageException($"--threads '{n}' is not a count of cores (0: all)");
+                        o.Threads = threads;
+                        break;
                     case "--pin-tolerance":
                         var t = Value(args, ref i);
                         if (!double.TryParse(t, NumberStyles.Float, CultureInfo.InvariantCulture, out double tol))

@@ -55,7 +55,7 @@ namespace ExpressionBasis.Pipeline
 
             // Read meshes (both cores: files parse independently).
             Log.WriteLine($"reading {shapePaths.Count + 2} OBJ files");
-            var shapes = new ObjMesh[shapePaths.Count];
+            var shapes = new Vec3[shapePaths.Count][]; // positions only: the neutral's faces serve every shape
             ObjMesh sourceNeutral = null, target = null;
             int read = 0;
             Parallel.Invoke(new ParallelOptions { CancellationToken = Cancel },
@@ -63,21 +63,21 @@ namespace ExpressionBasis.Pipeline
                 () => target = ObjMesh.Read(o.TargetNeutral, keepLayout: true),
                 () => Parallel.For(0, shapePaths.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
                 {
-                    shapes[i] = ObjMesh.Read(shapePaths[i], keepLayout: false);
+                    shapes[i] = ObjMesh.Read(shapePaths[i], keepLayout: false).Positions;
                     int r = Interlocked.Increment(ref read);
                     if (r % 16 == 0) Log.WriteLine($"  read {r}/{shapePaths.Count} expressions");
                 }));
             Target = target;
             for (int i = 0; i < shapes.Length; i++)
-                if (shapes[i].VertexCount != sourceNeutral.VertexCount)
-                    throw new InputException($"{shapePaths[i]}: has {shapes[i].VertexCount} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; every source shape must share the neutral's vertices");
+                if (shapes[i].Length != sourceNeutral.VertexCount)
+                    throw new InputException($"{shapePaths[i]}: has {shapes[i].Length} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; every source shape must share the neutral's vertices");
             Mark("read", clock);
 
             var input = new TransferInput
             {
                 SourceNeutral = sourceNeutral.Positions,
                 SourceTriangles = sourceNeutral.Triangles,
-                SourceShapes = shapes.Select(s => s.Positions).ToList(),
+                SourceShapes = shapes,
                 TargetNeutral = target.Positions,
                 TargetTriangles = target.Triangles,
             };
@@ -90,7 +90,7 @@ namespace ExpressionBasis.Pipeline
             Mark("correspondence", clock);
 
             Log.WriteLine($"solving {shapes.Length} expressions on {target.VertexCount} vertices, {target.TriangleCount} triangles");
-            var options = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align };
+            var options = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads };
             int lastPercent = -1;
             Result = DeformationTransfer.Run(input, options, (phase, f) =>
             {
@@ -108,7 +108,7 @@ namespace ExpressionBasis.Pipeline
             Directory.CreateDirectory(o.OutputFolder);
             Log.WriteLine($"writing {outputs.Count} OBJ files to {o.OutputFolder}");
             Parallel.For(0, outputs.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
-                AtomicFile.WriteAllText(outputs[i], MeshToString.Write(target, Result.Shapes[i])));
+                AtomicFile.Write(outputs[i], w => MeshToString.Write(w, target, Result.Shapes[i])));
             WrittenFiles.AddRange(outputs);
             if (o.GltfPath != null)
             {

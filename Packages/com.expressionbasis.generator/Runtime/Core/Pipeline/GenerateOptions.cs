@@ -22,5 +22,7 @@ namespace ExpressionBasis.Pipeline
         public string MapPath { get; set; }
         /// <summary>Print progress on stderr.</summary>
         public bool Quiet { get; set; }
+        /// <summary>Cores to use (0: all).</summary>
+        public int Threads { get; set; }
     }
 }

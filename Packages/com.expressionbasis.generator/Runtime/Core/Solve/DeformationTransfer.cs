@@ -128,7 +128,7 @@ namespace ExpressionBasis.Solve
             Phase("source gradients");
 
             progress?.Invoke("solve", 0);
-            system.SolveInPlace(columns);
+            system.SolveInPlace(columns, options.Threads);
             Phase("solve");
 
             // Assemble the outputs and measure them.

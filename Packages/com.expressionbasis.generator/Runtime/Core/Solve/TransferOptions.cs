@@ -11,5 +11,8 @@ namespace ExpressionBasis.Solve
 
         /// <summary>Align the source neutral to the target with a similarity transform first.</summary>
         public bool Align { get; set; } = true;
+
+        /// <summary>Cores to use (0: all).</summary>
+        public int Threads { get; set; }
     }
 }
