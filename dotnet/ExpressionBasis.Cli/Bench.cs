@@ -6,6 +6,7 @@ using System.Linq;
 using ExpressionBasis.IO;
 using ExpressionBasis.Meshes;
 using ExpressionBasis.Pipeline;
+using ExpressionBasis.Samples;
 using ExpressionBasis.Solve;
 
 namespace ExpressionBasis.Cli

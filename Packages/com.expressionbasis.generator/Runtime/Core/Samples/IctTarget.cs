@@ -3,7 +3,7 @@ using System.IO;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.Meshes;
 
-namespace ExpressionBasis.Cli
+namespace ExpressionBasis.Samples
 {
     /// <summary>The benchmark's target: the ICT generic neutral plus a seeded mix of its identity
     /// modes, neutral + Σ wᵢ (identityᵢ − neutral), wᵢ ~ N(0, 1).</summary>
