@@ -1,0 +1,186 @@
+using System;
+using System.IO;
+using System.Linq;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Pipeline;
+using NUnit.Framework;
+
+namespace ExpressionBasis.Tests.CommandLineTests
+{
+    /// <summary>`expression-basis generate` through the same entry point the program calls.</summary>
+    public class GenerateCommandTests
+    {
+        static (int code, string output, string error) Run(params string[] args)
+        {
+            var output = new StringWriter();
+            var error = new StringWriter();
+            int code = Pipeline.CommandLine.Run(args, output, error);
+            return (code, output.ToString(), error.ToString());
+        }
+
+        static string WriteSample(TempFolder temp)
+        {
+            var folder = temp.File("input");
+            Pipeline.CommandLine.WriteSample(folder);
+            return folder;
+        }
+
+        [Test]
+        public void NoArgumentsRunsTheBuiltInSampleAndSaysWhere()
+        {
+            using (var temp = new TempFolder())
+            {
+                var previous = Directory.GetCurrentDirectory();
+                try
+                {
+                    Directory.SetCurrentDirectory(temp.Path);
+                    var (code, output, _) = Run("generate");
+                    Assert.That(code, Is.EqualTo(ExitCode.Success));
+                    var outFolder = Path.Combine(temp.Path, "expression-basis-sample", "output");
+                    Assert.That(output, Does.Contain(outFolder));
+                    var written = Directory.GetFiles(outFolder, "*.obj").Select(Path.GetFileNameWithoutExtension).OrderBy(n => n).ToArray();
+                    Assert.That(written, Is.EqualTo(Samples.SampleHead.ExpressionNames.OrderBy(n => n).ToArray()));
+                    var target = ObjMesh.Read(Path.Combine(temp.Path, "expression-basis-sample", "input", "target_neutral.obj"));
+                    Assert.That(target.VertexCount, Is.InRange(2000, 9999), "a few thousand vertices");
+                    var happy = ObjMesh.Read(Path.Combine(outFolder, "happiness.obj"));
+                    Assert.That(happy.FaceStart, Is.EqualTo(target.FaceStart), "quads stay quads");
+                    Assert.That(File.ReadAllText(Path.Combine(temp.Path, "expression-basis-sample", "report.json")), Does.Contain("\"happiness\""));
+                }
+                finally
+                {
+                    Directory.SetCurrentDirectory(previous);
+                }
+            }
+        }
+
+        [Test]
+        public void HelpIsThereForGenerate()
+        {
+            var (code, output, _) = Run("generate", "--help");
+            Assert.That(code, Is.EqualTo(0));
+            Assert.That(output, Does.Contain("--source-neutral").And.Contain("--no-pin").And.Contain("--report"));
+        }
+
+        [Test]
+        public void UnknownOptionIsAUsageError()
+        {
+            var (code, _, error) = Run("generate", "--sorce-neutral", "a.obj");
+            Assert.That(code, Is.EqualTo(ExitCode.Usage));
+            Assert.That(error, Does.Contain("--sorce-neutral"));
+        }
+
+        [Test]
+        public void UnknownCommandIsAUsageError()
+        {
+            Assert.That(Run("transmogrify").code, Is.EqualTo(ExitCode.Usage));
+        }
+
+        [Test]
+        public void FolderGlobAndFileFormsOfSourceShapesAgree()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var shapes = Path.Combine(input, "source_expressions");
+                foreach (var (form, args) in new[]
+                {
+                    ("folder", new[] { shapes }),
+                    ("glob", new[] { Path.Combine(shapes, "*.obj") }),
+                    ("files", Directory.GetFiles(shapes, "*.obj")),
+                })
+                {
+                    var outDir = temp.File("out-" + form);
+                    var all = new[] { "generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                                      "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", outDir, "--quiet", "--source-shapes" }
+                              .Concat(args).ToArray();
+                    var (code, _, error) = Run(all);
+                    Assert.That(code, Is.EqualTo(0), form + ": " + error);
+                    Assert.That(Directory.GetFiles(outDir, "*.obj").Length, Is.EqualTo(6), form);
+                }
+                Assert.That(File.ReadAllText(temp.File("out-glob/anger.obj")), Is.EqualTo(File.ReadAllText(temp.File("out-folder/anger.obj"))));
+            }
+        }
+
+        [Test]
+        public void ShapeWithAnotherVertexCountNamesTheFileAndBothCounts()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var bad = temp.File("small.obj");
+                File.WriteAllText(bad, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+                var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", bad, "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", temp.File("out"));
+                Assert.That(code, Is.EqualTo(ExitCode.BadInput));
+                int n = ObjMesh.Read(Path.Combine(input, "source_neutral.obj")).VertexCount;
+                Assert.That(error, Does.Contain("small.obj").And.Contain(" 3 vertices").And.Contain(n.ToString()));
+                Assert.That(Directory.Exists(temp.File("out")) ? Directory.GetFiles(temp.File("out")).Length : 0, Is.EqualTo(0), "nothing written");
+            }
+        }
+
+        [Test]
+        public void TargetOfAnotherVertexCountSaysACorrespondenceIsNeeded()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var small = temp.File("target.obj");
+                File.WriteAllText(small, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+                var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", Path.Combine(input, "source_expressions"), "--target-neutral", small, "--out", temp.File("out"));
+                Assert.That(code, Is.EqualTo(ExitCode.BadInput));
+                Assert.That(error, Does.Contain("--markers"));
+            }
+        }
+
+        [Test]
+        public void MalformedInputExitsWithCode3AndFileAndLine()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var bad = temp.File("broken.obj");
+                File.WriteAllText(bad, "v 0 0 0\nv 1 0 0\nv 0 1,5 0\nf 1 2 3\n");
+                var (code, _, error) = Run("generate", "--source-neutral", bad, "--source-shapes", Path.Combine(input, "source_expressions"),
+                    "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", temp.File("out"));
+                Assert.That(code, Is.EqualTo(ExitCode.BadInput));
+                Assert.That(error, Does.Contain("broken.obj:3:"));
+            }
+        }
+
+        [Test]
+        public void AnOutputThatWouldOverwriteAnInputIsRefused()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var shapes = Path.Combine(input, "source_expressions");
+                var before = File.ReadAllText(Path.Combine(shapes, "anger.obj"));
+                var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", shapes, "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", shapes);
+                Assert.That(code, Is.EqualTo(ExitCode.Usage));
+                Assert.That(error, Does.Contain("overwrite"));
+                Assert.That(File.ReadAllText(Path.Combine(shapes, "anger.obj")), Is.EqualTo(before));
+            }
+        }
+
+        [Test]
+        public void ReportGivesPerShapeFiguresAndPhaseTimes()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var report = temp.File("r.json");
+                var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", Path.Combine(input, "source_expressions"), "--target-neutral", Path.Combine(input, "target_neutral.obj"),
+                    "--out", temp.File("out"), "--report", report, "--quiet");
+                Assert.That(code, Is.EqualTo(0), error);
+                var json = File.ReadAllText(report);
+                foreach (var key in new[] { "maxDisplacement", "meanDisplacement", "gradientResidual", "alignment", "factorization", "solve", "read", "write" })
+                    Assert.That(json, Does.Contain("\"" + key + "\""));
+                Assert.That(json, Does.Not.Contain("NaN"));
+                Assert.That(Directory.GetFiles(temp.Path, "*.tmp", SearchOption.AllDirectories), Is.Empty, "no temporary files left");
+            }
+        }
+    }
+}
