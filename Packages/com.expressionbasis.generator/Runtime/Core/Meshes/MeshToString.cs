@@ -27,6 +27,9 @@ namespace ExpressionBasis.Meshes
         {
             if (positions.Count != template.VertexCount)
                 throw new ArgumentException($"{positions.Count} positions for a mesh of {template.VertexCount} vertices");
+            for (int i = 0; i < positions.Count; i++)
+                if (!positions[i].IsFinite)
+                    throw new ArgumentException($"vertex {i} is {positions[i]}: an OBJ never gets a non-finite position");
             var normals = template.Normals.Length > 0 ? RecomputeNormals(template, positions) : template.Normals;
             var sb = new StringBuilder(1 << 16);
             var buffer = new char[64];
@@ -116,8 +119,21 @@ namespace ExpressionBasis.Meshes
                     if (m.CornerNormal[c] >= 0) sum[m.CornerNormal[c]] += n;
             }
             for (int i = 0; i < sum.Length; i++)
-                sum[i] = sum[i].LengthSquared > 0 ? sum[i].Normalized() : m.Normals[i];
+                sum[i] = NormalizeOr(sum[i], m.Normals[i]);
             return sum;
+        }
+
+        /// <summary>The unit vector along <paramref name="v"/>, also where its squared length over-
+        /// or underflows (coordinates beyond about 1e154 or below 1e-154); <paramref name="fallback"/>
+        /// (the template's normal) where v has no direction: zero, infinite or NaN. So the writer
+        /// never prints a normal that its own reader refuses.</summary>
+        static Vec3 NormalizeOr(Vec3 v, Vec3 fallback)
+        {
+            double l2 = v.LengthSquared;
+            if (l2 > 0 && !double.IsInfinity(l2)) return v.Normalized();
+            double max = Math.Max(Math.Abs(v.X), Math.Max(Math.Abs(v.Y), Math.Abs(v.Z)));
+            if (max > 0 && !double.IsInfinity(max)) return (v / max).Normalized();
+            return fallback;
         }
 
         /// <summary>Newell's normal: twice the area vector of a (possibly non-planar) polygon.</summary>

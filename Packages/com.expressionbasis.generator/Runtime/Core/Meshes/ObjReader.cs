@@ -158,12 +158,17 @@ namespace ExpressionBasis.Meshes
                 return;
             }
             var keyword = NextToken(ref rest);
+            // A '#' after the data starts a trailing comment (some exporters write "f 1 2 3 # quad 7").
+            int hash = rest.IndexOf('#');
+            if (hash >= 0 && !keyword.SequenceEqual("mtllib".AsSpan()) && !keyword.SequenceEqual("usemtl".AsSpan())
+                && !keyword.SequenceEqual("o".AsSpan()) && !keyword.SequenceEqual("g".AsSpan()))
+                rest = rest.Slice(0, hash);
             if (keyword.SequenceEqual("v".AsSpan()))
             {
                 double x = ReadNumber(ref rest, name, lineNo, "vertex position x");
                 double y = ReadNumber(ref rest, name, lineNo, "vertex position y");
                 double z = ReadNumber(ref rest, name, lineNo, "vertex position z");
-                var extra = rest.TrimEnd();
+                var extra = rest.Trim(); // the writer puts back the one space before it
                 layout?.Add(new ObjLine(ObjLineKind.Position, b.PositionCount, extra.Length > 0 ? extra.ToString() : null));
                 b.AddPosition(new Vec3(x, y, z));
             }
@@ -222,7 +227,7 @@ namespace ExpressionBasis.Meshes
                 corners++;
             }
             if (corners < 3)
-                throw new ObjFormatException(name, lineNo, $"face has {corners} vertex{(corners == 1 ? "" : "es")}; a face needs at least 3");
+                throw new ObjFormatException(name, lineNo, $"face has {corners} {(corners == 1 ? "vertex" : "vertices")}; a face needs at least 3");
             b.EndFace(lineNo);
         }
 

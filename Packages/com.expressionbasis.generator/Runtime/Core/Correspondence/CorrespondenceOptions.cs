@@ -1,0 +1,30 @@
+namespace ExpressionBasis.Correspondence
+{
+    /// <summary>Weights of Sumner &amp; Popović's correspondence energy (algorithm.md §5).</summary>
+    public sealed class CorrespondenceOptions
+    {
+        public double SmoothnessWeight { get; set; } = 1.0;
+        public double IdentityWeight { get; set; } = 0.001;
+        /// <summary>Closest-point weights of the rounds after the first (which has none), rising.
+        /// Distances are measured in mean target edge lengths, so the weights do not depend on units.</summary>
+        public double[] ClosestPointWeights { get; set; } = { 1, 10, 100, 1000, 5000 };
+        /// <summary>Closest points and triangle matches farther than this fraction of the target's
+        /// bounding-box diagonal are ignored (parts of one mesh that the other lacks).</summary>
+        public double MaxDistance { get; set; } = 0.05;
+    }
+
+    /// <summary>The figures of one round, for progress and the report.</summary>
+    public sealed class CorrespondenceRound
+    {
+        public double ClosestPointWeight { get; set; }
+        public double Smoothness { get; set; }
+        public double Identity { get; set; }
+        public double ClosestPoint { get; set; }
+        public double Energy => Smoothness + Identity + ClosestPoint;
+        /// <summary>Distance of the deformed source's vertices to the target surface, ÷ the target diagonal.</summary>
+        public double MeanDistance { get; set; }
+        public double MaxDistance { get; set; }
+        public int ClosestPointCount { get; set; }
+        public double Seconds { get; set; }
+    }
+}

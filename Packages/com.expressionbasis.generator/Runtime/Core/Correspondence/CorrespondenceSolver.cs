@@ -1,0 +1,244 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Linq;
+using System.Threading;
+using CSparse;
+using CSparse.Double.Factorization;
+using CSparse.Ordering;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Gradients;
+using ExpressionBasis.Solve;
+
+namespace ExpressionBasis.Correspondence
+{
+    /// <summary>
+    /// Deforms the source neutral onto the target neutral (Sumner &amp; Popović §5.1): minimise
+    /// w_S E_S + w_I E_I + w_C E_C over the source vertices and each triangle's fourth vertex,
+    /// markers held at their target positions. E_S = Σ ‖T_i − T_j‖² over edge-adjacent triangles,
+    /// E_I = Σ ‖T_i − I‖², E_C = Σ ‖v_i − c_i‖² with c_i the closest compatible point on the target
+    /// surface. A first round without E_C, then rounds with w_C rising.
+    /// </summary>
+    public static class CorrespondenceSolver
+    {
+        public sealed class Result
+        {
+            public Vec3[] Deformed { get; set; }
+            public SimilarityTransform Alignment { get; set; }
+            public List<CorrespondenceRound> Rounds { get; } = new List<CorrespondenceRound>();
+        }
+
+        public static Result Deform(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
+                                    MarkerSet markers, CorrespondenceOptions options = null,
+                                    Action<CorrespondenceRound> progress = null, CancellationToken cancel = default)
+        {
+            options ??= new CorrespondenceOptions();
+            var result = new Result();
+            double targetDiagonal = Bounds.Diagonal(target);
+            double sourceDiagonal = Bounds.Diagonal(source);
+
+            // The similarity alignment from the markers: the meshes may differ in place, orientation and unit.
+            var align = SimilarityTransform.Fit(markers.Pairs.Select(p => source[p.Source]).ToList(),
+                                                markers.Pairs.Select(p => target[p.Target]).ToList());
+            result.Alignment = align;
+            var aligned = align.Apply(source);
+
+            // Unknowns: vertices (those in a usable triangle) then one fourth vertex per usable triangle.
+            int n = source.Length, m = sourceTriangles.Length / 3;
+            var frames = new SourceFrames(aligned, sourceTriangles, align.Scale * sourceDiagonal);
+            var inTriangle = new bool[n];
+            for (int t = 0; t < m; t++)
+                if (frames.Valid[t]) for (int k = 0; k < 3; k++) inTriangle[sourceTriangles[3 * t + k]] = true;
+            var fourth = new int[m];
+            int unknowns = n;
+            for (int t = 0; t < m; t++) fourth[t] = frames.Valid[t] ? unknowns++ : -1;
+            var fixedValue = new Vec3[unknowns];
+            var isFixed = new bool[unknowns];
+            for (int v = 0; v < n; v++)
+                if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched: left where aligned
+            foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; }
+            var column = new int[unknowns];
+            int size = 0;
+            for (int u = 0; u < unknowns; u++) column[u] = isFixed[u] ? -1 : size++;
+
+            // The constant part: smoothness and identity.
+            var neighbours = MeshAdjacency.EdgeNeighbours(sourceTriangles, frames.Valid);
+            var asm = new LeastSquaresAssembler(column, size, fixedValue, 64 * neighbours.Count + 16 * m + size);
+            var idx = new int[8];
+            var coef = new double[8];
+            var coefficients = new Vec3[4 * m];
+            for (int t = 0; t < m; t++)
+            {
+                if (!frames.Valid[t]) continue;
+                var inv = frames.InverseNeutralFrame[t];
+                Vec3 r1 = inv.Row(0), r2 = inv.Row(1), r3 = inv.Row(2);
+                coefficients[4 * t] = -(r1 + r2 + r3);
+                coefficients[4 * t + 1] = r1;
+                coefficients[4 * t + 2] = r2;
+                coefficients[4 * t + 3] = r3;
+            }
+            void Corners(int t, int[] into, int offset)
+            {
+                into[offset] = sourceTriangles[3 * t];
+                into[offset + 1] = sourceTriangles[3 * t + 1];
+                into[offset + 2] = sourceTriangles[3 * t + 2];
+                into[offset + 3] = fourth[t];
+            }
+            // Row d of the equations is column d of T: Σₖ cₖ[d] xₖ (per coordinate, so the rhs of
+            // the identity row d for coordinate c is δ_cd).
+            for (int t = 0; t < m; t++)
+            {
+                if (!frames.Valid[t]) continue;
+                Corners(t, idx, 0);
+                for (int d = 0; d < 3; d++)
+                {
+                    for (int k = 0; k < 4; k++) coef[k] = coefficients[4 * t + k][d];
+                    var rhs = d == 0 ? new Vec3(1, 0, 0) : d == 1 ? new Vec3(0, 1, 0) : new Vec3(0, 0, 1);
+                    asm.AddRow(idx, coef, 4, rhs, options.IdentityWeight);
+                }
+            }
+            foreach (var (i, j) in neighbours)
+            {
+                Corners(i, idx, 0);
+                Corners(j, idx, 4);
+                for (int d = 0; d < 3; d++)
+                {
+                    for (int k = 0; k < 4; k++) { coef[k] = coefficients[4 * i + k][d]; coef[4 + k] = -coefficients[4 * j + k][d]; }
+                    asm.AddRow(idx, coef, 8, Vec3.Zero, options.SmoothnessWeight);
+                }
+            }
+            asm.AddDiagonalStructure();
+            var a0 = asm.Matrix();
+            var diagonal = LeastSquaresAssembler.DiagonalPositions(a0);
+            var ordering = AMD.Generate(a0, ColumnOrdering.MinimumDegreeAtPlusA);
+
+            double edge = MeanEdgeLength(target, targetTriangles);
+            var targetTree = new TriangleTree(target, targetTriangles);
+            var deformed = (Vec3[])aligned.Clone();
+            for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
+            var x = new Vec3[unknowns];
+            for (int v = 0; v < n; v++) x[v] = deformed[v];
+            for (int t = 0; t < m; t++) if (fourth[t] >= 0) x[fourth[t]] = aligned[sourceTriangles[3 * t]] + frames_Fourth(aligned, sourceTriangles, t);
+
+            var weights = new[] { 0.0 }.Concat(options.ClosestPointWeights).ToArray();
+            double maxDistance = options.MaxDistance * targetDiagonal;
+            foreach (var wc in weights)
+            {
+                cancel.ThrowIfCancellationRequested();
+                var clock = Stopwatch.StartNew();
+                double w = wc / (edge * edge);
+                var a = a0.Clone(true);
+                var rx = (double[])asm.Rx.Clone();
+                var ry = (double[])asm.Ry.Clone();
+                var rz = (double[])asm.Rz.Clone();
+                var closest = new Vec3[n];
+                var hasClosest = new bool[n];
+                int count = 0;
+                if (wc > 0)
+                {
+                    var normals = MeshAdjacency.VertexNormals(deformed, sourceTriangles);
+                    for (int v = 0; v < n; v++)
+                    {
+                        if (column[v] < 0) continue;
+                        var hit = targetTree.Closest(deformed[v], normals[v], maxDistance);
+                        if (!hit.Found) continue;
+                        closest[v] = hit.Point;
+                        hasClosest[v] = true;
+                        count++;
+                        int c = column[v];
+                        a.Values[diagonal[c]] += w;
+                        rx[c] += w * hit.Point.X;
+                        ry[c] += w * hit.Point.Y;
+                        rz[c] += w * hit.Point.Z;
+                    }
+                }
+                SparseCholesky chol;
+                try { chol = SparseCholesky.Create(a, ordering); }
+                catch (Exception e) when (!(e is OutOfMemoryException))
+                {
+                    throw new InvalidOperationException("the correspondence system is singular: a piece of the source has no marker (" + e.Message + ")", e);
+                }
+                var sx = new double[size];
+                var sy = new double[size];
+                var sz = new double[size];
+                chol.Solve(rx, sx);
+                chol.Solve(ry, sy);
+                chol.Solve(rz, sz);
+                for (int u = 0; u < unknowns; u++)
+                {
+                    int c = column[u];
+                    x[u] = c >= 0 ? new Vec3(sx[c], sy[c], sz[c]) : fixedValue[u];
+                }
+                for (int v = 0; v < n; v++) deformed[v] = x[v];
+
+                var round = Measure(x, n, m, sourceTriangles, fourth, coefficients, neighbours, options, wc, w, closest, hasClosest, targetTree, targetDiagonal);
+                round.ClosestPointCount = count;
+                round.Seconds = clock.Elapsed.TotalSeconds;
+                result.Rounds.Add(round);
+                progress?.Invoke(round);
+            }
+            result.Deformed = deformed;
+            return result;
+        }
+
+        static Vec3 frames_Fourth(Vec3[] p, int[] tri, int t)
+        {
+            var frame = SourceGradient.Frame(p, tri, t);
+            return frame.Column(2);
+        }
+
+        static double MeanEdgeLength(Vec3[] p, int[] tri)
+        {
+            double sum = 0;
+            int count = 0;
+            for (int t = 0; t < tri.Length / 3; t++)
+                for (int k = 0; k < 3; k++)
+                {
+                    double l = (p[tri[3 * t + k]] - p[tri[3 * t + (k + 1) % 3]]).Length;
+                    if (l > 0) { sum += l; count++; }
+                }
+            return count > 0 ? sum / count : 1;
+        }
+
+        static CorrespondenceRound Measure(Vec3[] x, int n, int m, int[] tri, int[] fourth, Vec3[] coefficients,
+                                           List<(int, int)> neighbours, CorrespondenceOptions o, double wc, double w,
+                                           Vec3[] closest, bool[] hasClosest, TriangleTree targetTree, double diagonal)
+        {
+            Mat3 Gradient(int t)
+            {
+                // T = Σₖ xₖ cₖᵀ over the triangle's three vertices and its fourth vertex.
+                return Mat3.Outer(x[tri[3 * t]], coefficients[4 * t]) + Mat3.Outer(x[tri[3 * t + 1]], coefficients[4 * t + 1])
+                     + Mat3.Outer(x[tri[3 * t + 2]], coefficients[4 * t + 2]) + Mat3.Outer(x[fourth[t]], coefficients[4 * t + 3]);
+            }
+            var gradients = new Mat3[m];
+            double identity = 0, smooth = 0, close = 0;
+            for (int t = 0; t < m; t++)
+            {
+                if (fourth[t] < 0) continue;
+                gradients[t] = Gradient(t);
+                identity += (gradients[t] - Mat3.Identity).FrobeniusSquared;
+            }
+            foreach (var (i, j) in neighbours) smooth += (gradients[i] - gradients[j]).FrobeniusSquared;
+            double sum = 0, max = 0;
+            int measured = 0;
+            for (int v = 0; v < n; v++)
+            {
+                if (hasClosest[v]) close += (x[v] - closest[v]).LengthSquared;
+                var hit = targetTree.Closest(x[v], Vec3.Zero);
+                if (!hit.Found) continue;
+                sum += hit.Distance;
+                max = Math.Max(max, hit.Distance);
+                measured++;
+            }
+            return new CorrespondenceRound
+            {
+                ClosestPointWeight = wc,
+                Smoothness = o.SmoothnessWeight * smooth,
+                Identity = o.IdentityWeight * identity,
+                ClosestPoint = w * close,
+                MeanDistance = measured > 0 ? sum / measured / diagonal : 0,
+                MaxDistance = max / diagonal,
+            };
+        }
+    }
+}

@@ -1,0 +1,148 @@
+using System;
+using System.Collections.Generic;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Correspondence
+{
+    /// <summary>Where a query landed on the surface.</summary>
+    public struct SurfacePoint
+    {
+        public int Triangle;
+        public Vec3 Point;
+        /// <summary>Barycentric weights of the triangle's three vertices.</summary>
+        public double U, V, W;
+        public double Distance;
+        public bool Found => Triangle >= 0;
+    }
+
+    /// <summary>
+    /// A bounding-volume hierarchy over a mesh's triangles for closest-point queries on the
+    /// surface, optionally only among triangles whose normal lies within 90° of a given direction
+    /// (so the upper lip does not snap to the lower one). Branch and bound: a box is opened only if
+    /// it could hold a point nearer than the best so far.
+    /// </summary>
+    public sealed class TriangleTree
+    {
+        readonly Vec3[] _p;
+        readonly int[] _tri;
+        readonly Vec3[] _normal; // unit normals; zero for degenerate triangles
+        readonly int[] _order;   // triangle ids, permuted so each node covers a contiguous range
+        readonly List<Node> _nodes = new List<Node>();
+
+        struct Node
+        {
+            public Vec3 Min, Max;
+            public int Start, Count; // leaf range in _order
+            public int Left, Right;  // children, −1 for a leaf
+        }
+
+        public TriangleTree(Vec3[] positions, int[] triangles, bool[] use = null)
+        {
+            _p = positions;
+            _tri = triangles;
+            int m = triangles.Length / 3;
+            _normal = new Vec3[m];
+            var centroid = new Vec3[m];
+            var ids = new List<int>(m);
+            for (int t = 0; t < m; t++)
+            {
+                var a = positions[triangles[3 * t]];
+                var b = positions[triangles[3 * t + 1]];
+                var c = positions[triangles[3 * t + 2]];
+                _normal[t] = Vec3.Cross(b - a, c - a).Normalized();
+                centroid[t] = (a + b + c) / 3;
+                if (use == null || use[t]) ids.Add(t);
+            }
+            _order = ids.ToArray();
+            if (_order.Length > 0) Build(0, _order.Length, centroid);
+        }
+
+        public Vec3 Normal(int triangle) => _normal[triangle];
+
+        int Build(int start, int count, Vec3[] centroid)
+        {
+            var node = new Node { Start = start, Count = count, Left = -1, Right = -1 };
+            Vec3 lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue), hi = -lo;
+            Vec3 clo = lo, chi = hi;
+            for (int i = start; i < start + count; i++)
+            {
+                int t = _order[i];
+                for (int k = 0; k < 3; k++)
+                {
+                    var q = _p[_tri[3 * t + k]];
+                    lo = Vec3.Min(lo, q);
+                    hi = Vec3.Max(hi, q);
+                }
+                clo = Vec3.Min(clo, centroid[t]);
+                chi = Vec3.Max(chi, centroid[t]);
+            }
+            node.Min = lo;
+            node.Max = hi;
+            int index = _nodes.Count;
+            _nodes.Add(node);
+            if (count <= 8) return index;
+            // Split at the median of the widest axis of the centroids.
+            var extent = chi - clo;
+            int axis = extent.X >= extent.Y && extent.X >= extent.Z ? 0 : extent.Y >= extent.Z ? 1 : 2;
+            Array.Sort(_order, start, count, Comparer<int>.Create((x, y) => centroid[x][axis].CompareTo(centroid[y][axis])));
+            int half = count / 2;
+            int left = Build(start, half, centroid);
+            int right = Build(start + half, count - half, centroid);
+            node.Left = left;
+            node.Right = right;
+            _nodes[index] = node;
+            return index;
+        }
+
+        /// <summary>
+        /// The closest surface point to <paramref name="query"/> no farther than
+        /// <paramref name="maxDistance"/>, among triangles whose normal makes an angle under 90°
+        /// with <paramref name="normal"/> (pass a zero vector to accept any).
+        /// </summary>
+        public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance = double.PositiveInfinity)
+        {
+            var best = new SurfacePoint { Triangle = -1, Distance = maxDistance };
+            if (_nodes.Count == 0) return best;
+            bool filter = normal.LengthSquared > 0;
+            double best2 = maxDistance * maxDistance;
+            var stack = new Stack<int>();
+            stack.Push(0);
+            while (stack.Count > 0)
+            {
+                var node = _nodes[stack.Pop()];
+                if (BoxDistanceSquared(query, node.Min, node.Max) >= best2) continue;
+                if (node.Left < 0)
+                {
+                    for (int i = node.Start; i < node.Start + node.Count; i++)
+                    {
+                        int t = _order[i];
+                        if (filter && !(Vec3.Dot(_normal[t], normal) > 0)) continue;
+                        var q = ClosestPointOnTriangle.Find(query, _p[_tri[3 * t]], _p[_tri[3 * t + 1]], _p[_tri[3 * t + 2]], out double u, out double v, out double w);
+                        double d2 = (q - query).LengthSquared;
+                        if (d2 < best2)
+                        {
+                            best2 = d2;
+                            best = new SurfacePoint { Triangle = t, Point = q, U = u, V = v, W = w, Distance = Math.Sqrt(d2) };
+                        }
+                    }
+                    continue;
+                }
+                // Visit the nearer child first so the bound tightens early.
+                var l = _nodes[node.Left];
+                var r = _nodes[node.Right];
+                double dl = BoxDistanceSquared(query, l.Min, l.Max), dr = BoxDistanceSquared(query, r.Min, r.Max);
+                if (dl < dr) { stack.Push(node.Right); stack.Push(node.Left); }
+                else { stack.Push(node.Left); stack.Push(node.Right); }
+            }
+            return best;
+        }
+
+        static double BoxDistanceSquared(Vec3 p, Vec3 lo, Vec3 hi)
+        {
+            double dx = Math.Max(0, Math.Max(lo.X - p.X, p.X - hi.X));
+            double dy = Math.Max(0, Math.Max(lo.Y - p.Y, p.Y - hi.Y));
+            double dz = Math.Max(0, Math.Max(lo.Z - p.Z, p.Z - hi.Z));
+            return dx * dx + dy * dy + dz * dz;
+        }
+    }
+}
