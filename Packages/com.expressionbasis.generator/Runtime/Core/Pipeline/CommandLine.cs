@@ -41,6 +41,17 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
 With no arguments, runs on the project's own procedural sample and says where it wrote it.
 Exit codes: 0 success, 2 usage error, 3 bad input, 1 anything else.";
 
+        public const string CorrespondUsage =
+@"usage: expression-basis correspond --source-neutral S.obj --target-neutral T.obj --markers M.json --out map.json
+                                  [--report R.json] [--quiet]
+
+Computes the correspondence between two meshes of different topology from markers (pairs of
+source and target vertex indices, 0-based in the order of the `v` lines):
+{""format"": ""expression-basis-markers"", ""version"": 1, ""pairs"": [{""source"": 123, ""target"": 456}, ...]}
+It deforms the source onto the target (smoothness, identity and closest-point terms, markers
+held) and saves the triangle map M for `generate --map map.json`. Each round's energy and the
+fit's distance to the target go to stderr and to the report.";
+
         public const string MainUsage =
 @"usage: expression-basis <command> [options]
 
@@ -67,6 +78,9 @@ commands:
                     case "generate":
                         if (rest.Count == 1 && IsHelp(rest[0])) { output.WriteLine(GenerateUsage); return ExitCode.Success; }
                         return rest.Count == 0 ? GenerateSample(output, err) : Generate(ParseGenerate(rest), output, err);
+                    case "correspond":
+                        if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(CorrespondUsage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
+                        return Correspond(rest, output, err);
                     default:
                         throw new UsageException($"unknown command '{args[0]}'\n\n{MainUsage}");
                 }
@@ -88,6 +102,9 @@ commands:
                     return ExitCode.Usage;
                 case ObjFormatException o:
                     err.WriteLine("error: " + o.Message);
+                    return ExitCode.BadInput;
+                case Correspondence.MarkerException m:
+                    err.WriteLine("error: " + m.Message);
                     return ExitCode.BadInput;
                 case InputException i:
                     err.WriteLine("error: " + i.Message);
@@ -146,6 +163,51 @@ commands:
             }
             var target = SampleHead.Neutral(SampleHead.TargetProportions, "target_neutral");
             AtomicFile.WriteAllText(Path.Combine(folder, "target_neutral.obj"), MeshToString.Write(target, target.Positions));
+        }
+
+        static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err)
+        {
+            string source = null, target = null, markers = null, outPath = null, report = null;
+            bool quiet = false;
+            for (int i = 0; i < args.Count; i++)
+            {
+                switch (args[i])
+                {
+                    case "--source-neutral": source = Value(args, ref i); break;
+                    case "--target-neutral": target = Value(args, ref i); break;
+                    case "--markers": markers = Value(args, ref i); break;
+                    case "--out": outPath = Value(args, ref i); break;
+                    case "--report": report = Value(args, ref i); break;
+                    case "--quiet": quiet = true; break;
+                    default: throw new UsageException($"unknown option '{args[i]}' for correspond (see `expression-basis correspond --help`)");
+                }
+            }
+            if (source == null || target == null || markers == null || outPath == null)
+                throw new UsageException("correspond needs --source-neutral, --target-neutral, --markers and --out");
+            foreach (var f in new[] { source, target, markers })
+            {
+                if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
+                if (AtomicFile.SamePath(f, outPath) || (report != null && AtomicFile.SamePath(f, report)))
+                    throw new UsageException($"output would overwrite the input {f}");
+            }
+            var log = quiet ? TextWriter.Null : err;
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            var s = ObjMesh.Read(source, keepLayout: false);
+            var t = ObjMesh.Read(target, keepLayout: false);
+            var c = GenerateJob.ComputeCorrespondence(new GenerateOptions { MarkersPath = markers }, s, t, log, default);
+            AtomicFile.WriteAllText(outPath, Correspondence.MapFile.ToJson(c));
+            if (report != null)
+            {
+                var w = new Json.JsonWriter();
+                w.BeginObject().Property("format", "expression-basis-correspondence-report").Property("version", 1)
+                 .Property("pairs", c.Map.Count).Property("propagatedTriangles", c.PropagatedTriangles)
+                 .Property("seconds", clock.Elapsed.TotalSeconds).Name("rounds").BeginArray();
+                foreach (var round in c.Rounds) Correspondence.MapFile.Round(w, round);
+                w.EndArray().EndObject();
+                AtomicFile.WriteAllText(report, w.ToString() + "\n");
+            }
+            output.WriteLine($"wrote the correspondence ({c.Map.Count} triangle pairs) to {Path.GetFullPath(outPath)}");
+            return ExitCode.Success;
         }
 
         public static GenerateOptions ParseGenerate(IReadOnlyList<string> args)

@@ -5,6 +5,7 @@ using System.IO;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
+using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.IO;
 using ExpressionBasis.Meshes;
@@ -26,6 +27,19 @@ namespace ExpressionBasis.Pipeline
         public List<string> ShapeNames { get; private set; }
         public List<string> WrittenFiles { get; } = new List<string>();
         public ObjMesh Target { get; private set; }
+        /// <summary>The correspondence used (different topologies), computed or loaded.</summary>
+        public MeshCorrespondence Correspondence { get; private set; }
+
+        /// <summary>Reads the markers and computes the correspondence, logging each round.</summary>
+        public static MeshCorrespondence ComputeCorrespondence(GenerateOptions o, ObjMesh source, ObjMesh target, TextWriter log, CancellationToken cancel)
+        {
+            var markers = MarkerSet.Read(o.MarkersPath);
+            log.WriteLine($"correspondence from {markers.Pairs.Count} markers: deforming the source onto the target");
+            return MeshCorrespondence.Compute(source.Positions, source.Triangles, target.Positions, target.Triangles, markers, o.MarkersPath,
+                new CorrespondenceOptions(), round => log.WriteLine(
+                    FormattableString.Invariant($"  round w_C={round.ClosestPointWeight,-6} energy {round.Energy:G4} (smooth {round.Smoothness:G3}, identity {round.Identity:G3}, closest {round.ClosestPoint:G3}); distance to target mean {round.MeanDistance:E2}, max {round.MaxDistance:E2} × diagonal; {round.Seconds:F2} s")),
+                cancel);
+        }
 
         public GenerateJob(GenerateOptions options) { Options = options; }
 
@@ -47,6 +61,8 @@ namespace ExpressionBasis.Pipeline
             var outputs = names.Select(n => Path.Combine(o.OutputFolder, n + ".obj")).ToList();
             var inputs = new List<string> { o.SourceNeutral, o.TargetNeutral };
             inputs.AddRange(shapePaths);
+            if (o.MarkersPath != null) inputs.Add(o.MarkersPath);
+            if (o.MapPath != null) inputs.Add(o.MapPath);
             foreach (var output in outputs.Concat(new[] { o.ReportPath, o.GltfPath }).Where(p => p != null))
                 foreach (var inputPath in inputs)
                     if (AtomicFile.SamePath(output, inputPath))
@@ -82,11 +98,22 @@ namespace ExpressionBasis.Pipeline
                 TargetTriangles = target.Triangles,
             };
             if (o.MarkersPath != null || o.MapPath != null)
-                throw new UsageException("--markers and --map (different topologies) are not available in this build");
-            if (target.VertexCount != sourceNeutral.VertexCount)
-                throw new InputException($"{o.TargetNeutral}: has {target.VertexCount} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; meshes of different topology need a correspondence (--markers M.json or --map map.json)");
-            if (!target.Triangles.AsSpan().SequenceEqual(sourceNeutral.Triangles))
-                throw new InputException($"{o.TargetNeutral}: has the source neutral's {target.VertexCount} vertices but other faces (first difference at face line {FirstDifferentFaceLine(target, sourceNeutral)}); meshes of different topology need a correspondence (--markers M.json or --map map.json)");
+            {
+                Correspondence = o.MapPath != null
+                    ? MapFile.Read(o.MapPath, MeshFingerprint.Of(sourceNeutral.VertexCount, sourceNeutral.Triangles), MeshFingerprint.Of(target.VertexCount, target.Triangles))
+                    : ComputeCorrespondence(o, sourceNeutral, target, Log, Cancel);
+                input.Map = Correspondence.Map;
+                input.Vertices = Correspondence.Vertices;
+                input.Alignment = Correspondence.Alignment;
+                input.DeformedSource = Correspondence.DeformedSource;
+            }
+            else
+            {
+                if (target.VertexCount != sourceNeutral.VertexCount)
+                    throw new InputException($"{o.TargetNeutral}: has {target.VertexCount} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; meshes of different topology need a correspondence (--markers M.json or --map map.json)");
+                if (!target.Triangles.AsSpan().SequenceEqual(sourceNeutral.Triangles))
+                    throw new InputException($"{o.TargetNeutral}: has the source neutral's {target.VertexCount} vertices but other faces (first difference at line {FirstDifferentFaceLine(target, sourceNeutral)}); meshes of different topology need a correspondence (--markers M.json or --map map.json)");
+            }
             Mark("correspondence", clock);
 
             Log.WriteLine($"solving {shapes.Length} expressions on {target.VertexCount} vertices, {target.TriangleCount} triangles");
@@ -126,8 +153,20 @@ namespace ExpressionBasis.Pipeline
                     ["targetNeutral"] = o.TargetNeutral,
                     ["shapes"] = shapePaths.Count.ToString(System.Globalization.CultureInfo.InvariantCulture),
                     ["pin"] = o.Pin ? "on" : "off",
+                    ["markers"] = o.MarkersPath,
+                    ["map"] = o.MapPath,
                 };
-                AtomicFile.WriteAllText(o.ReportPath, TransferReport.ToJson(Result, names, Timings, inputNames, Bounds.Diagonal(target.Positions)));
+                var correspondence = Correspondence;
+                AtomicFile.WriteAllText(o.ReportPath, TransferReport.ToJson(Result, names, Timings, inputNames, Bounds.Diagonal(target.Positions),
+                    correspondence == null ? (Action<Json.JsonWriter>)null : w =>
+                    {
+                        w.Name("correspondence").BeginObject()
+                         .Property("pairs", correspondence.Map.Count)
+                         .Property("propagatedTriangles", correspondence.PropagatedTriangles)
+                         .Name("rounds").BeginArray();
+                        foreach (var round in correspondence.Rounds) MapFile.Round(w, round);
+                        w.EndArray().EndObject();
+                    }));
                 WrittenFiles.Add(o.ReportPath);
             }
         }
@@ -154,8 +193,8 @@ namespace ExpressionBasis.Pipeline
             if (o.SourceShapes.Count == 0) throw new UsageException("--source-shapes is required");
             if (o.TargetNeutral == null) throw new UsageException("--target-neutral is required");
             if (o.OutputFolder == null) throw new UsageException("--out is required");
-            foreach (var f in new[] { o.SourceNeutral, o.TargetNeutral })
-                if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
+            foreach (var f in new[] { o.SourceNeutral, o.TargetNeutral, o.MarkersPath, o.MapPath })
+                if (f != null && !File.Exists(f)) throw new UsageException($"{f}: no such file");
             if (!(o.PinTolerance >= 0 && o.PinTolerance < 1)) throw new UsageException("--pin-tolerance must be in [0, 1)");
         }
     }

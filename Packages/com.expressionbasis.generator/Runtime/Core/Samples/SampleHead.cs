@@ -22,6 +22,18 @@ namespace ExpressionBasis.Samples
             public double Size = 10, Width = 0.80, Height = 1.0, Depth = 0.90;
             public double Nose = 0.16, NoseLength = 0.10, Brow = 0.05, Cheeks = 0.04, JawTaper = 0.35, Chin = 0.05;
             public double EyeSpacing = 0.34, EyeHeight = 0.17, EyeRadius = 0.11;
+            /// <summary>Tessellation: latitude rings and longitude segments of the head, and of each eye.</summary>
+            public int Rings = 48, Segments = 64, EyeRings = 10, EyeSegments = 16;
+
+            public Proportions WithResolution(int rings, int segments, int eyeRings, int eyeSegments)
+            {
+                var p = (Proportions)MemberwiseClone();
+                p.Rings = rings;
+                p.Segments = segments;
+                p.EyeRings = eyeRings;
+                p.EyeSegments = eyeSegments;
+                return p;
+            }
         }
 
         public static Proportions SourceProportions => new Proportions();
@@ -33,7 +45,6 @@ namespace ExpressionBasis.Samples
             EyeSpacing = 0.36, EyeHeight = 0.15, EyeRadius = 0.10,
         };
 
-        const int Rings = 48, Segments = 64, EyeRings = 10, EyeSegments = 16;
 
         /// <summary>The neutral mesh of a head of the given proportions.</summary>
         public static ObjMesh Neutral(Proportions p, string name) => Build(p, null, name);
@@ -56,27 +67,27 @@ namespace ExpressionBasis.Samples
         {
             int top = pos.Count;
             pos.Add(HeadPoint(p, expression, 0, 0));
-            for (int r = 1; r < Rings; r++)
-                for (int s = 0; s < Segments; s++)
-                    pos.Add(HeadPoint(p, expression, Math.PI * r / Rings, 2 * Math.PI * s / Segments));
+            for (int r = 1; r < p.Rings; r++)
+                for (int s = 0; s < p.Segments; s++)
+                    pos.Add(HeadPoint(p, expression, Math.PI * r / p.Rings, 2 * Math.PI * s / p.Segments));
             int bottom = pos.Count;
             pos.Add(HeadPoint(p, expression, Math.PI, 0));
             int uv0 = uvs.Count / 2;
-            // UVs: (Segments + 1) × (Rings + 1) grid, so the seam at φ = 2π has its own UVs while the
+            // UVs: (p.Segments + 1) × (p.Rings + 1) grid, so the seam at φ = 2π has its own UVs while the
             // positions are shared (UV seams must not split vertices).
-            for (int r = 0; r <= Rings; r++)
-                for (int s = 0; s <= Segments; s++) { uvs.Add(s / (double)Segments); uvs.Add(1 - r / (double)Rings); }
-            int V(int r, int s) => top + 1 + (r - 1) * Segments + (s % Segments);
-            int T(int r, int s) => uv0 + r * (Segments + 1) + s;
-            for (int s = 0; s < Segments; s++)
+            for (int r = 0; r <= p.Rings; r++)
+                for (int s = 0; s <= p.Segments; s++) { uvs.Add(s / (double)p.Segments); uvs.Add(1 - r / (double)p.Rings); }
+            int V(int r, int s) => top + 1 + (r - 1) * p.Segments + (s % p.Segments);
+            int T(int r, int s) => uv0 + r * (p.Segments + 1) + s;
+            for (int s = 0; s < p.Segments; s++)
             {
                 faces.Add(new[] { top, V(1, s), V(1, s + 1) });
                 faceUvs.Add(new[] { T(0, s), T(1, s), T(1, s + 1) });
-                faces.Add(new[] { bottom, V(Rings - 1, s + 1), V(Rings - 1, s) });
-                faceUvs.Add(new[] { T(Rings, s), T(Rings - 1, s + 1), T(Rings - 1, s) });
+                faces.Add(new[] { bottom, V(p.Rings - 1, s + 1), V(p.Rings - 1, s) });
+                faceUvs.Add(new[] { T(p.Rings, s), T(p.Rings - 1, s + 1), T(p.Rings - 1, s) });
             }
-            for (int r = 1; r < Rings - 1; r++)
-                for (int s = 0; s < Segments; s++)
+            for (int r = 1; r < p.Rings - 1; r++)
+                for (int s = 0; s < p.Segments; s++)
                 {
                     faces.Add(new[] { V(r, s), V(r + 1, s), V(r + 1, s + 1), V(r, s + 1) });
                     faceUvs.Add(new[] { T(r, s), T(r + 1, s), T(r + 1, s + 1), T(r, s + 1) });
@@ -148,23 +159,23 @@ namespace ExpressionBasis.Samples
             }
             int first = pos.Count;
             pos.Add(Point(0, 0));
-            for (int r = 1; r < EyeRings; r++)
-                for (int k = 0; k < EyeSegments; k++)
-                    pos.Add(Point(Math.PI * r / EyeRings, 2 * Math.PI * k / EyeSegments));
+            for (int r = 1; r < p.EyeRings; r++)
+                for (int k = 0; k < p.EyeSegments; k++)
+                    pos.Add(Point(Math.PI * r / p.EyeRings, 2 * Math.PI * k / p.EyeSegments));
             int last = pos.Count;
             pos.Add(Point(Math.PI, 0));
             int uv = uvs.Count / 2;
             uvs.Add(0.5); uvs.Add(0.5);
-            int V(int r, int k) => first + 1 + (r - 1) * EyeSegments + (k % EyeSegments);
-            for (int k = 0; k < EyeSegments; k++)
+            int V(int r, int k) => first + 1 + (r - 1) * p.EyeSegments + (k % p.EyeSegments);
+            for (int k = 0; k < p.EyeSegments; k++)
             {
                 faces.Add(new[] { first, V(1, k + 1), V(1, k) });
-                faces.Add(new[] { last, V(EyeRings - 1, k), V(EyeRings - 1, k + 1) });
+                faces.Add(new[] { last, V(p.EyeRings - 1, k), V(p.EyeRings - 1, k + 1) });
                 faceUvs.Add(new[] { uv, uv, uv });
                 faceUvs.Add(new[] { uv, uv, uv });
             }
-            for (int r = 1; r < EyeRings - 1; r++)
-                for (int k = 0; k < EyeSegments; k++)
+            for (int r = 1; r < p.EyeRings - 1; r++)
+                for (int k = 0; k < p.EyeSegments; k++)
                 {
                     faces.Add(new[] { V(r, k), V(r, k + 1), V(r + 1, k + 1), V(r + 1, k) });
                     faceUvs.Add(new[] { uv, uv, uv, uv });

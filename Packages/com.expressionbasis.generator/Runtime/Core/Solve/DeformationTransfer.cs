@@ -83,8 +83,8 @@ namespace ExpressionBasis.Solve
                 }
             }
             var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
-            var localDeformation = LocalDeformations(fixedVertices.Moving, target, input.TargetTriangles, alignedSource,
-                                                     input.SourceTriangles, map, usedPair, sourceDiagonal);
+            var localDeformation = LocalDeformations(fixedVertices.Moving, input.TargetTriangles, alignedSource,
+                                                     input.DeformedSource ?? target, input.SourceTriangles, map, usedPair);
             result.PinnedCount = fixedVertices.PinnedCount;
             result.AnchorCount = fixedVertices.AnchorCount;
             result.IsolatedCount = fixedVertices.IsolatedCount;
@@ -162,12 +162,15 @@ namespace ExpressionBasis.Solve
 
         /// <summary>
         /// For each anchor or isolated vertex, the local deformation F from the aligned source
-        /// neutral to the target neutral: the mean of V_t V_s⁻¹ (equation (1)'s frames) over the
-        /// used pairs whose target triangle touches the vertex. The vertex's displacement is then
-        /// F times the source's (aligned) displacement, so a scaled target gets scaled motion.
+        /// neutral to the target: the mean, over the used pairs whose target triangle touches the
+        /// vertex, of the source triangle's frame (equation (1)) deformed onto the target times its
+        /// aligned neutral frame inverted, V'_s V_s⁻¹. The vertex's displacement is then F times
+        /// the source's aligned displacement, so a scaled target gets scaled motion. (With the same
+        /// topology the deformed source is the target itself; across topologies it is the
+        /// correspondence's fit, so that triangles of other sizes do not read as a scale.)
         /// </summary>
-        static Mat3[] LocalDeformations(int[] moving, Vec3[] target, int[] targetTriangles, Vec3[] alignedSource,
-                                        int[] sourceTriangles, TriangleMap map, bool[] usedPair, double sourceDiagonal)
+        static Mat3[] LocalDeformations(int[] moving, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
+                                        int[] sourceTriangles, TriangleMap map, bool[] usedPair)
         {
             var result = new Mat3[moving.Length];
             if (moving.Length == 0) return result;
@@ -178,13 +181,12 @@ namespace ExpressionBasis.Solve
             for (int p = 0; p < map.Count; p++)
             {
                 if (!usedPair[p]) continue;
-                int t = map.Target[p];
+                int t = map.Target[p], s = map.Source[p];
                 for (int k = 0; k < 3; k++)
                 {
                     if (!slot.TryGetValue(targetTriangles[3 * t + k], out int i)) continue;
-                    var vs = SourceGradient.Frame(alignedSource, sourceTriangles, map.Source[p]);
-                    if (!vs.TryInvert(out var inv)) continue;
-                    sum[i] += SourceGradient.Frame(target, targetTriangles, t) * inv;
+                    if (!SourceGradient.Frame(alignedSource, sourceTriangles, s).TryInvert(out var inv)) continue;
+                    sum[i] += SourceGradient.Frame(deformedSource, sourceTriangles, s) * inv;
                     count[i]++;
                 }
             }

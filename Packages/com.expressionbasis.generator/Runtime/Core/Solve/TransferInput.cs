@@ -17,6 +17,9 @@ namespace ExpressionBasis.Solve
         public TriangleMap Map { get; set; }
         /// <summary>Where each target vertex sits on the source; null means vertex i ↔ vertex i.</summary>
         public VertexCorrespondence Vertices { get; set; }
+        /// <summary>The source neutral deformed onto the target (in the target's frame), from the
+        /// correspondence; null for the same topology, where it is the target itself.</summary>
+        public Vec3[] DeformedSource { get; set; }
         /// <summary>Source-to-target alignment; null means fit it over corresponding vertices
         /// (or use the identity when <see cref="TransferOptions.Align"/> is off).</summary>
         public SimilarityTransform Alignment { get; set; }

@@ -1,0 +1,133 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Samples;
+using ExpressionBasis.Solve;
+using NUnit.Framework;
+
+namespace ExpressionBasis.Tests.Correspondence
+{
+    /// <summary>Transfer through the triangle map M (equation (10)) between different meshes.</summary>
+    public class DifferentTopologyTransferTests
+    {
+        static readonly ObjMesh Source = Procedural.SourceNeutral();
+        static readonly List<Vec3[]> Shapes = Procedural.SourceShapes();
+
+        [Test]
+        public void SubdividedTargetWithTheExactMapReproducesSubdividedExpressions()
+        {
+            var sub = new Subdivision(Source.VertexCount, Source.Triangles);
+            var target = sub.Apply(Source.Positions);
+            var input = new TransferInput
+            {
+                SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
+                TargetNeutral = target, TargetTriangles = sub.Triangles,
+                Map = sub.Map(Source.TriangleCount), Vertices = sub.Vertices(), Alignment = SimilarityTransform.Identity,
+            };
+            var result = DeformationTransfer.Run(input);
+            for (int e = 0; e < Shapes.Count; e++)
+                MeshAssert.Close(result.Shapes[e], sub.Apply(Shapes[e]), 1e-6, $"expression {e}");
+        }
+
+        /// <summary>Markers at the original vertices of a subdivided (and moved, turned, rescaled) copy.</summary>
+        static MarkerSet EveryKthVertexAsMarker(int vertexCount, int k) =>
+            new MarkerSet(Enumerable.Range(0, vertexCount).Where(i => i % k == 0).Select(i => new MarkerPair(i, i)));
+
+        [Test]
+        public void SubdividedTargetFromMarkersReproducesSubdividedExpressionsClosely()
+        {
+            var sub = new Subdivision(Source.VertexCount, Source.Triangles);
+            var rx = new Mat3(1, 0, 0, 0, 0, -1, 0, 1, 0);
+            Func<Vec3, Vec3> f = p => 0.01 * (rx * p) + new Vec3(1, 2, 3);
+            var target = Procedural.Map(sub.Apply(Source.Positions), f);
+            // About 40 markers spread over the head, plus one on each eye (every piece needs one).
+            var markers = EveryKthVertexAsMarker(3010, 75);
+            markers.Pairs.Add(new MarkerPair(3010, 3010));
+            markers.Pairs.Add(new MarkerPair(3010 + 146, 3010 + 146));
+            var c = MeshCorrespondence.Compute(Source.Positions, Source.Triangles, target, sub.Triangles, markers, "markers");
+            var result = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
+                TargetNeutral = target, TargetTriangles = sub.Triangles,
+                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
+            });
+            // The subdivided surface is the source's own, so the fit can land exactly on it: the
+            // remaining error is the fit's residual and the many-to-many M's averaging (measured:
+            // 0.0001% mean, 0.004% max). Bound: 0.1% mean and 1% max of each expression's largest
+            // displacement — far above the measurement (room for other platforms' round-off), far
+            // below a visible error, and broken at once by a wrong M or a wrong anchor (18% before
+            // the anchor used the fit's local deformation).
+            ReportAndBound(result, Shapes.Select(s => Procedural.Map(sub.Apply(s), f)).ToList(), target, 0.001, 0.01);
+        }
+
+        [Test]
+        public void OtherTessellationFromMarkersMatchesTheSameHeadSampledThere()
+        {
+            // The same head at another resolution (40 × 56 instead of 48 × 64 quads, eyes 8 × 12):
+            // the truth is known at every target vertex because the head is parametric.
+            var p = SampleHead.SourceProportions.WithResolution(40, 56, 8, 12);
+            var target = SampleHead.Neutral(p, "t");
+            var truth = SampleHead.ExpressionNames.Select(e => SampleHead.Expression(p, e, e).Positions).ToList();
+            // Markers where both grids have a vertex: rings 6k ↔ 5k, segments 8j ↔ 7j, and the eye poles.
+            var markers = new MarkerSet();
+            for (int k = 1; k <= 7; k++)
+                for (int j = 0; j < 8; j++)
+                    markers.Pairs.Add(new MarkerPair(1 + (6 * k - 1) * 64 + 8 * j, 1 + (5 * k - 1) * 56 + 7 * j));
+            int sHead = 2 + 47 * 64, tHead = 2 + 39 * 56, sEye = 2 + 9 * 16, tEye = 2 + 7 * 12;
+            for (int eye = 0; eye < 2; eye++)
+            {
+                markers.Pairs.Add(new MarkerPair(sHead + eye * sEye, tHead + eye * tEye));               // pupil
+                markers.Pairs.Add(new MarkerPair(sHead + eye * sEye + sEye - 1, tHead + eye * tEye + tEye - 1)); // back
+            }
+            var c = MeshCorrespondence.Compute(Source.Positions, Source.Triangles, target.Positions, target.Triangles, markers, "markers");
+            var result = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
+                TargetNeutral = target.Positions, TargetTriangles = target.Triangles,
+                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
+            });
+            // What no method can beat: the source's own piecewise-linear expression read at each
+            // target vertex (its nearest point on the source surface). The narrow Gaussians of the
+            // mouth corners are only a few quads wide, so the two grids sample their peaks
+            // differently; the transfer is bounded against this baseline, not against zero.
+            var tree = new TriangleTree(Source.Positions, Source.Triangles);
+            var interpolated = Shapes.Select(shape => target.Positions.Select(v =>
+            {
+                var hit = tree.Closest(v, Vec3.Zero);
+                int a = Source.Triangles[3 * hit.Triangle], b = Source.Triangles[3 * hit.Triangle + 1], cc = Source.Triangles[3 * hit.Triangle + 2];
+                return v + hit.U * (shape[a] - Source.Positions[a]) + hit.V * (shape[b] - Source.Positions[b]) + hit.W * (shape[cc] - Source.Positions[cc]);
+            }).ToArray()).ToList();
+            for (int e = 0; e < truth.Count; e++)
+            {
+                double largest = truth[e].Zip(target.Positions, (a, b) => (a - b).Length).Max();
+                double baseline = interpolated[e].Zip(truth[e], (a, b) => (a - b).Length).Max() / largest;
+                double ours = result.Shapes[e].Zip(truth[e], (a, b) => (a - b).Length).Max() / largest;
+                double oursMean = result.Shapes[e].Zip(truth[e], (a, b) => (a - b).Length).Average() / largest;
+                TestContext.WriteLine($"{SampleHead.ExpressionNames[e],-10} transfer max {100 * ours:F2}% mean {100 * oursMean:F3}%; interpolation baseline max {100 * baseline:F2}%");
+                MeshAssert.AllFinite(result.Shapes[e], SampleHead.ExpressionNames[e]);
+                Assert.That(ours, Is.LessThan(1.5 * baseline + 0.01), SampleHead.ExpressionNames[e] + ": max deviation against the sampling baseline");
+                Assert.That(oursMean, Is.LessThan(0.01), SampleHead.ExpressionNames[e] + ": mean deviation");
+            }
+        }
+
+        /// <summary>Prints, per expression, the mean and max deviation from the truth relative to
+        /// the expression's largest displacement, and bounds them.</summary>
+        static void ReportAndBound(TransferResult result, List<Vec3[]> truth, Vec3[] target, double meanBound, double maxBound)
+        {
+            for (int e = 0; e < truth.Count; e++)
+            {
+                double largest = truth[e].Zip(target, (a, b) => (a - b).Length).Max();
+                var d = result.Shapes[e].Zip(truth[e], (a, b) => (a - b).Length).ToList();
+                double mean = d.Average() / largest, max = d.Max() / largest;
+                int worst = d.IndexOf(d.Max());
+                TestContext.WriteLine($"{SampleHead.ExpressionNames[e],-10} mean {100 * mean:F4}%  max {100 * max:F4}% of the largest displacement (at target vertex {worst})");
+                MeshAssert.AllFinite(result.Shapes[e], SampleHead.ExpressionNames[e]);
+                Assert.That(mean, Is.LessThan(meanBound), SampleHead.ExpressionNames[e] + " mean");
+                Assert.That(max, Is.LessThan(maxBound), SampleHead.ExpressionNames[e] + " max");
+            }
+        }
+    }
+}
