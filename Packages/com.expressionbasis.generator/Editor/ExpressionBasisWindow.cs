@@ -1,0 +1,206 @@
+using System;
+using System.Collections.Generic;
+using System.IO;
+using System.Linq;
+using UnityEditor;
+using UnityEngine;
+using Object = UnityEngine.Object;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>
+    /// Window → Expression Basis Generator. OBJ assets are read from their files with the
+    /// package's reader (so vertex order is the file's, not the importer's); the transfer runs on
+    /// a worker thread behind a cancelable progress bar; errors stay in the window.
+    /// </summary>
+    public sealed class ExpressionBasisWindow : EditorWindow
+    {
+        [SerializeField] Object sourceNeutral;
+        [SerializeField] List<ShapeEntry> shapes = new List<ShapeEntry>();
+        [SerializeField] Object targetNeutral;
+        [SerializeField] CorrespondenceMarkers markers;
+        [SerializeField] bool pin = true;
+        [SerializeField] bool writeObjs;
+        [SerializeField] bool createPrefab = true;
+        [SerializeField] bool addToScene = true;
+        [SerializeField] string outputFolder = "Assets/ExpressionBasis";
+
+        readonly List<string> _errors = new List<string>();
+        readonly VertexCountCache _counts = new VertexCountCache();
+        readonly ExpressionPreview _preview = new ExpressionPreview();
+        readonly List<float> _previewWeights = new List<float>();
+        List<string> _resultNames = new List<string>();
+        TransferRunner _runner;
+        GenerateSettings _running;
+        OutputPlan _plan;
+        Vector2 _scroll;
+
+        [MenuItem("Window/Expression Basis Generator")]
+        public static void Open() => GetWindow<ExpressionBasisWindow>("Expression Basis Generator");
+
+        void OnDisable()
+        {
+            _runner?.Cancel();
+            EditorApplication.update -= Poll;
+            _preview.Dispose();
+        }
+
+        void OnGUI()
+        {
+            _scroll = EditorGUILayout.BeginScrollView(_scroll);
+            EditorGUI.BeginDisabledGroup(_runner != null);
+            sourceNeutral = EditorGUILayout.ObjectField("Source neutral (OBJ)", sourceNeutral, typeof(Object), false);
+            DrawShapeList();
+            targetNeutral = EditorGUILayout.ObjectField("Target neutral", targetNeutral, typeof(Object), true);
+            markers = (CorrespondenceMarkers)EditorGUILayout.ObjectField("Correspondence markers", markers, typeof(CorrespondenceMarkers), false);
+            pin = EditorGUILayout.Toggle("Pin still vertices", pin);
+            outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
+            writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
+            createPrefab = EditorGUILayout.Toggle("Create prefab", createPrefab);
+            addToScene = EditorGUILayout.Toggle("Add to scene", addToScene);
+
+            var settings = Settings();
+            var problems = GenerateSettingsValidation.Problems(settings);
+            foreach (var p in problems) EditorGUILayout.HelpBox(p, MessageType.Warning);
+            // A file that does not parse is shown with its file and line before Generate is tried.
+            foreach (var path in new[] { settings.SourceNeutralPath, settings.TargetObjPath })
+                if (_counts.ErrorOf(path) != null) EditorGUILayout.HelpBox(_counts.ErrorOf(path), MessageType.Error);
+            EditorGUI.BeginDisabledGroup(problems.Count > 0);
+            if (GUILayout.Button("Generate")) Generate(settings);
+            EditorGUI.EndDisabledGroup();
+            EditorGUI.EndDisabledGroup();
+
+            foreach (var e in _errors) EditorGUILayout.HelpBox(e, MessageType.Error);
+            DrawPreview();
+            EditorGUILayout.EndScrollView();
+        }
+
+        void DrawShapeList()
+        {
+            EditorGUILayout.LabelField($"Source expressions ({shapes.Count}) — drag OBJ assets here");
+            var drop = GUILayoutUtility.GetRect(0f, 100000f, 36f, 36f);
+            HandleDrop(drop);
+            var list = new ShapeList(shapes);
+            for (int i = 0; i < list.Count; i++)
+            {
+                EditorGUILayout.BeginHorizontal();
+                EditorGUILayout.LabelField($"{i + 1}. {list.Entries[i].Name}   ({list.Entries[i].AssetPath})");
+                if (GUILayout.Button("↑", GUILayout.Width(24f))) list.Move(i, -1);
+                if (GUILayout.Button("↓", GUILayout.Width(24f))) list.Move(i, +1);
+                if (GUILayout.Button("✕", GUILayout.Width(24f))) list.RemoveAt(i);
+                EditorGUILayout.EndHorizontal();
+            }
+        }
+
+        void HandleDrop(Rect area)
+        {
+            var e = Event.current;
+            if ((e.type != EventType.DragUpdated && e.type != EventType.DragPerform) || !area.Contains(e.mousePosition)) return;
+            var paths = DragAndDrop.paths.Where(ShapeList.IsObj).ToList();
+            DragAndDrop.visualMode = paths.Count > 0 ? DragAndDropVisualMode.Copy : DragAndDropVisualMode.Rejected;
+            if (e.type == EventType.DragPerform && paths.Count > 0)
+            {
+                DragAndDrop.AcceptDrag();
+                var exclude = new HashSet<string> { AssetDatabase.GetAssetPath(sourceNeutral), AssetDatabase.GetAssetPath(targetNeutral) };
+                new ShapeList(shapes).AddPaths(paths, exclude);
+            }
+            e.Use();
+        }
+
+        GenerateSettings Settings()
+        {
+            string sourcePath = sourceNeutral != null ? AssetDatabase.GetAssetPath(sourceNeutral) : null;
+            string targetPath = targetNeutral != null ? AssetDatabase.GetAssetPath(targetNeutral) : null;
+            var targetMesh = ShapeList.IsObj(targetPath) ? null : TargetResolver.MeshOf(targetNeutral);
+            var s = new GenerateSettings
+            {
+                SourceNeutralPath = sourcePath,
+                Shapes = shapes,
+                TargetObjPath = ShapeList.IsObj(targetPath) ? targetPath : null,
+                TargetIsMesh = targetMesh != null,
+                TargetName = targetNeutral != null ? targetNeutral.name : null,
+                HasMarkers = markers != null,
+                OutputFolder = outputFolder,
+                Pin = pin,
+                WriteObjs = writeObjs,
+                CreatePrefab = createPrefab,
+                AddToScene = addToScene,
+                SourceVertexCount = _counts.Count(sourcePath),
+                TargetVertexCount = targetMesh != null ? _counts.Count(targetMesh) : _counts.Count(s_TargetOrNull(targetPath)),
+            };
+            return s;
+        }
+
+        static string s_TargetOrNull(string path) => ShapeList.IsObj(path) ? path : null;
+
+        void Generate(GenerateSettings s)
+        {
+            _errors.Clear();
+            var names = shapes.Select(e => e.Name).ToList();
+            var plan = OutputPlan.For(s, names);
+            var conflicts = plan.Conflicts(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null || File.Exists(p));
+            if (conflicts.Count > 0 && !EditorUtility.DisplayDialog("Replace existing assets?",
+                    "Generate would replace:\n" + string.Join("\n", conflicts), "Replace", "Cancel"))
+                return;
+            var request = new TransferRequest
+            {
+                SourceNeutralFile = Path.GetFullPath(s.SourceNeutralPath),
+                ShapeFiles = shapes.Select(e => Path.GetFullPath(e.AssetPath)).ToList(),
+                ShapeNames = names,
+                TargetObjFile = s.TargetObjPath != null ? Path.GetFullPath(s.TargetObjPath) : null,
+                // Unity meshes may only be read on the main thread: weld here, solve there.
+                TargetMesh = s.TargetObjPath == null ? MeshWelder.Weld(TargetResolver.MeshOf(targetNeutral)) : null,
+                TargetName = s.TargetName,
+                Markers = markers != null ? markers.Pairs.ToList() : null,
+                Pin = s.Pin,
+                ObjOutputFiles = plan.ObjPaths.Select(Path.GetFullPath).ToList(),
+            };
+            _running = s;
+            _plan = plan;
+            _resultNames = names;
+            _runner = TransferRunner.Start(request);
+            EditorApplication.update += Poll;
+        }
+
+        void Poll()
+        {
+            if (_runner == null) { EditorApplication.update -= Poll; return; }
+            if (!_runner.Task.IsCompleted)
+            {
+                if (EditorUtility.DisplayCancelableProgressBar("Expression Basis Generator", _runner.Phase, _runner.Fraction))
+                    _runner.Cancel();
+                return;
+            }
+            EditorUtility.ClearProgressBar();
+            EditorApplication.update -= Poll;
+            var runner = _runner;
+            _runner = null;
+            try
+            {
+                var outcome = runner.Task.Result;
+                var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis");
+                OutputWriter.Save(mesh, _running, _plan);
+                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);
+                _previewWeights.Clear();
+                _previewWeights.AddRange(_resultNames.Select(_ => 0f));
+                if (_previewWeights.Count > 0) _previewWeights[0] = 100f;
+            }
+            catch (Exception e)
+            {
+                _errors.Add(ErrorText.Describe(e));
+            }
+            Repaint();
+        }
+
+        void DrawPreview()
+        {
+            if (!_preview.HasMeshes) return;
+            EditorGUILayout.LabelField("Preview (source | target) — drag to orbit, wheel to zoom");
+            for (int i = 0; i < _previewWeights.Count && i < _resultNames.Count; i++)
+                _previewWeights[i] = EditorGUILayout.Slider(_resultNames[i], _previewWeights[i], 0f, 100f);
+            if (GUILayout.Button("Reset weights")) for (int i = 0; i < _previewWeights.Count; i++) _previewWeights[i] = 0f;
+            var rect = GUILayoutUtility.GetRect(200f, 100000f, 320f, 320f);
+            _preview.Draw(rect, _previewWeights);
+        }
+    }
+}

@@ -1,0 +1,60 @@
+using System;
+using System.Collections.Generic;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>What the window knows before Generate, reduced to values, so the checks that
+    /// enable the button and explain why it is disabled can be tested.</summary>
+    public sealed class GenerateSettings
+    {
+        public string SourceNeutralPath;
+        public List<ShapeEntry> Shapes = new List<ShapeEntry>();
+        /// <summary>Set when the target is an OBJ asset; otherwise <see cref="TargetIsMesh"/>.</summary>
+        public string TargetObjPath;
+        public bool TargetIsMesh;
+        public string TargetName;
+        public bool HasMarkers;
+        public string OutputFolder = "Assets/ExpressionBasis";
+        public bool Pin = true;
+        public bool WriteObjs;
+        public bool CreatePrefab = true;
+        public bool AddToScene = true;
+
+        /// <summary>Vertex counts, when the meshes could be read (−1 unknown).</summary>
+        public int SourceVertexCount = -1;
+        public int TargetVertexCount = -1;
+    }
+
+    public static class GenerateSettingsValidation
+    {
+        /// <summary>Every reason Generate cannot run yet, in the order the fields appear.</summary>
+        public static List<string> Problems(GenerateSettings s)
+        {
+            var p = new List<string>();
+            if (string.IsNullOrEmpty(s.SourceNeutralPath)) p.Add("Choose the source neutral (an OBJ asset).");
+            else if (!ShapeList.IsObj(s.SourceNeutralPath)) p.Add($"The source neutral must be an OBJ asset: {s.SourceNeutralPath} is not.");
+            if (s.Shapes.Count == 0) p.Add("Add at least one source expression (drag OBJ assets onto the list).");
+            foreach (var d in new ShapeList(s.Shapes).DuplicateNames())
+                p.Add($"Two source expressions are named '{d}': blendshape names must be unique; rename one file.");
+            if (string.IsNullOrEmpty(s.TargetObjPath) && !s.TargetIsMesh)
+                p.Add("Choose the target neutral (an OBJ asset, or a Mesh or SkinnedMeshRenderer from the scene).");
+            if (s.SourceVertexCount >= 0 && s.TargetVertexCount >= 0 && s.SourceVertexCount != s.TargetVertexCount && !s.HasMarkers)
+                p.Add(MarkersRequiredReason(s.SourceVertexCount, s.TargetVertexCount));
+            if (!IsUnderAssets(s.OutputFolder))
+                p.Add("The output folder must be inside the project's Assets folder (for example Assets/ExpressionBasis).");
+            return p;
+        }
+
+        public static string MarkersRequiredReason(int sourceCount, int targetCount) =>
+            $"Correspondence markers are required: the source has {sourceCount} vertices and the target {targetCount}, " +
+            "so the meshes differ in topology and vertex i of one is not vertex i of the other.";
+
+        public static bool IsUnderAssets(string folder)
+        {
+            if (string.IsNullOrEmpty(folder)) return false;
+            var f = folder.Replace('\\', '/').TrimEnd('/');
+            if (f.Contains("/../") || f.EndsWith("/..", StringComparison.Ordinal)) return false;
+            return f == "Assets" || f.StartsWith("Assets/", StringComparison.Ordinal);
+        }
+    }
+}

@@ -1,0 +1,74 @@
+using System.IO;
+using ExpressionBasis.Meshes;
+using UnityEditor;
+using UnityEngine;
+using Object = UnityEngine.Object;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>
+    /// One side of the marker tool: a temporary scene object showing the source or target mesh
+    /// built from the OBJ file (so vertex indices are the file's), with the map from its Unity
+    /// vertices to OBJ positions and back.
+    /// </summary>
+    public sealed class MarkerMeshView
+    {
+        public GameObject Object;
+        public UnityMeshLayout Layout;
+        public Vector3[] Vertices;
+        public int[] FirstCopy;
+        public Vector3 Offset;
+        public float Radius;
+
+        public static MarkerMeshView Create(Object asset, string label, float side)
+        {
+            if (asset == null) return null;
+            string path = AssetDatabase.GetAssetPath(asset);
+            Mesh mesh;
+            UnityMeshLayout layout;
+            if (ShapeList.IsObj(path)) mesh = UnityMeshBuilder.FromObj(ObjMesh.Read(Path.GetFullPath(path)), out layout);
+            else
+            {
+                var source = TargetResolver.MeshOf(asset);
+                if (source == null) return null;
+                layout = MeshWelder.Weld(source).Layout;
+                mesh = UnityMeshBuilder.CreateMesh(layout, source.name);
+            }
+            mesh.hideFlags = HideFlags.HideAndDontSave;
+            var view = new MarkerMeshView { Layout = layout, Vertices = layout.Vertices };
+            MeshBounds.Sphere(view.Vertices, out var center, out view.Radius);
+            view.Offset = new Vector3(side * 1.2f * view.Radius, 0f, 0f) - center;
+            view.FirstCopy = new int[layout.PositionCount];
+            for (int p = 0; p < view.FirstCopy.Length; p++) view.FirstCopy[p] = -1;
+            for (int v = layout.VertexCount - 1; v >= 0; v--) view.FirstCopy[layout.VertexToPosition[v]] = v;
+
+            view.Object = new GameObject(label) { hideFlags = HideFlags.DontSave };
+            view.Object.transform.position = view.Offset;
+            view.Object.AddComponent<MeshFilter>().sharedMesh = mesh;
+            view.Object.AddComponent<MeshRenderer>().sharedMaterial = AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+            return view;
+        }
+
+        /// <summary>World position of OBJ position <paramref name="p"/>, or null if out of range.</summary>
+        public Vector3? PositionOf(int p)
+        {
+            if (p < 0 || p >= FirstCopy.Length || FirstCopy[p] < 0) return null;
+            return Vertices[FirstCopy[p]] + Offset;
+        }
+
+        public int Pick(Ray ray, out float depth)
+        {
+            int v = VertexPicker.Pick(Vertices, Offset, ray, 0.03f * Radius, out depth);
+            return v < 0 ? -1 : Layout.VertexToPosition[v];
+        }
+
+        public void Destroy()
+        {
+            if (Object == null) return;
+            var mf = Object.GetComponent<MeshFilter>();
+            if (mf != null && mf.sharedMesh != null) UnityEngine.Object.DestroyImmediate(mf.sharedMesh);
+            UnityEngine.Object.DestroyImmediate(Object);
+            Object = null;
+        }
+    }
+}

@@ -1,0 +1,156 @@
+using System.IO;
+using UnityEditor;
+using UnityEngine;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>
+    /// Places correspondence markers in the Scene view: both meshes are shown side by side;
+    /// click a vertex on the source, then one on the target, to add a pair. Pairs are numbered
+    /// dots on both meshes; the list selects and deletes them. Every change goes through Undo.
+    /// </summary>
+    public sealed class MarkerPlacementWindow : EditorWindow
+    {
+        [SerializeField] CorrespondenceMarkers markers;
+        MarkerMeshView _source, _target;
+        int _pendingSource = -1;
+        int _selected = -1;
+        Vector2 _scroll;
+        string _message;
+
+        [MenuItem("Window/Expression Basis Markers")]
+        public static void Open() => GetWindow<MarkerPlacementWindow>("Expression Basis Markers");
+
+        void OnEnable() => SceneView.duringSceneGui += OnSceneGUI;
+
+        void OnDisable()
+        {
+            SceneView.duringSceneGui -= OnSceneGUI;
+            HideMeshes();
+        }
+
+        void OnGUI()
+        {
+            markers = (CorrespondenceMarkers)EditorGUILayout.ObjectField("Markers", markers, typeof(CorrespondenceMarkers), false);
+            if (markers == null) { EditorGUILayout.HelpBox("Create one with Assets → Create → Expression Basis → Correspondence Markers.", MessageType.Info); return; }
+            markers.SourceMesh = EditorGUILayout.ObjectField("Source mesh", markers.SourceMesh, typeof(Object), false);
+            markers.TargetMesh = EditorGUILayout.ObjectField("Target mesh", markers.TargetMesh, typeof(Object), true);
+            EditorGUILayout.BeginHorizontal();
+            if (GUILayout.Button(_source == null ? "Show meshes in Scene view" : "Hide meshes")) { if (_source == null) ShowMeshes(); else HideMeshes(); }
+            if (GUILayout.Button("Import JSON…")) Import();
+            if (GUILayout.Button("Export JSON…")) Export();
+            EditorGUILayout.EndHorizontal();
+            EditorGUILayout.LabelField(_pendingSource < 0 ? "Click a source vertex." : $"Source vertex {_pendingSource} chosen: click the target vertex.");
+            if (_message != null) EditorGUILayout.HelpBox(_message, MessageType.Error);
+            if (_source != null && _target != null)
+                foreach (var p in markers.Validate(_source.Layout.PositionCount, _target.Layout.PositionCount))
+                    EditorGUILayout.HelpBox(p, MessageType.Warning);
+
+            _scroll = EditorGUILayout.BeginScrollView(_scroll);
+            for (int i = 0; i < markers.Pairs.Count; i++)
+            {
+                EditorGUILayout.BeginHorizontal();
+                EditorGUILayout.LabelField((i == _selected ? "▶ " : "") + $"{i + 1}. {markers.Pairs[i]}");
+                if (GUILayout.Button("Select", GUILayout.Width(60f))) { _selected = i; SceneView.RepaintAll(); }
+                if (GUILayout.Button("✕", GUILayout.Width(24f)))
+                {
+                    Undo.RecordObject(markers, "Delete Marker");
+                    markers.RemoveAt(i);
+                    EditorUtility.SetDirty(markers);
+                    _selected = -1;
+                }
+                EditorGUILayout.EndHorizontal();
+            }
+            EditorGUILayout.EndScrollView();
+        }
+
+        void ShowMeshes()
+        {
+            _message = null;
+            HideMeshes();
+            try
+            {
+                _source = MarkerMeshView.Create(markers.SourceMesh, "Markers: source", -1f);
+                _target = MarkerMeshView.Create(markers.TargetMesh, "Markers: target", +1f);
+                if (_source == null || _target == null) { _message = "Set both the source and the target mesh (OBJ assets or meshes)."; HideMeshes(); }
+            }
+            catch (System.Exception e) { _message = ErrorText.Describe(e); HideMeshes(); }
+            SceneView.RepaintAll();
+        }
+
+        void HideMeshes()
+        {
+            _source?.Destroy();
+            _target?.Destroy();
+            _source = _target = null;
+            _pendingSource = -1;
+        }
+
+        void OnSceneGUI(SceneView view)
+        {
+            if (markers == null || _source == null || _target == null) return;
+            var e = Event.current;
+            int control = GUIUtility.GetControlID(FocusType.Passive);
+            if (e.type == EventType.Layout) HandleUtility.AddDefaultControl(control);
+            if (e.type == EventType.MouseDown && e.button == 0 && !e.alt) { Click(HandleUtility.GUIPointToWorldRay(e.mousePosition)); e.Use(); }
+            if (e.type == EventType.Repaint) DrawPairs(view);
+        }
+
+        void Click(Ray ray)
+        {
+            int s = _source.Pick(ray, out float ds);
+            int t = _target.Pick(ray, out float dt);
+            if (s >= 0 && (t < 0 || ds <= dt)) { _pendingSource = s; }
+            else if (t >= 0 && _pendingSource >= 0)
+            {
+                Undo.RecordObject(markers, "Add Marker");
+                markers.Add(new MarkerPair(_pendingSource, t));
+                EditorUtility.SetDirty(markers);
+                _pendingSource = -1;
+            }
+            Repaint();
+        }
+
+        void DrawPairs(SceneView view)
+        {
+            var normal = view.camera != null ? -view.camera.transform.forward : Vector3.forward;
+            for (int i = 0; i < markers.Pairs.Count; i++)
+            {
+                Handles.color = i == _selected ? Color.yellow : Color.cyan;
+                Dot(_source.PositionOf(markers.Pairs[i].Source), normal, i + 1);
+                Dot(_target.PositionOf(markers.Pairs[i].Target), normal, i + 1);
+            }
+            if (_pendingSource >= 0) { Handles.color = Color.yellow; Dot(_source.PositionOf(_pendingSource), normal, markers.Pairs.Count + 1); }
+        }
+
+        static void Dot(Vector3? at, Vector3 normal, int number)
+        {
+            if (at == null) return;
+            Handles.DrawSolidDisc(at.Value, normal, 0.04f * HandleUtility.GetHandleSize(at.Value));
+            Handles.Label(at.Value, number.ToString());
+        }
+
+        void Import()
+        {
+            string path = EditorUtility.OpenFilePanel("Import correspondence markers", "", "json");
+            if (string.IsNullOrEmpty(path)) return;
+            try
+            {
+                var json = File.ReadAllText(path);
+                MarkerJson.Read(json, path); // check first so a bad file changes nothing, not even Undo
+                Undo.RecordObject(markers, "Import Markers");
+                markers.LoadJson(json, path);
+                EditorUtility.SetDirty(markers);
+                _message = null;
+            }
+            catch (System.Exception e) { _message = ErrorText.Describe(e); }
+        }
+
+        void Export()
+        {
+            string path = EditorUtility.SaveFilePanel("Export correspondence markers", "", markers.name + ".json", "json");
+            if (string.IsNullOrEmpty(path)) return;
+            ExpressionBasis.IO.AtomicFile.WriteAllText(path, markers.ToJson());
+        }
+    }
+}

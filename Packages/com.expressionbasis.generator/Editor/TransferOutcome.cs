@@ -1,0 +1,19 @@
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Solve;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>What the background transfer hands back to the main thread to turn into assets.</summary>
+    public sealed class TransferOutcome
+    {
+        /// <summary>The target's Unity vertices (split at seams) and their map to positions.</summary>
+        public UnityMeshLayout TargetLayout;
+        public Vec3[] TargetPositions;
+        public int[] TargetTriangles;
+        public UnityMeshLayout SourceLayout;
+        public Vec3[] SourcePositions;
+        public int[] SourceTriangles;
+        public Vec3[][] SourceShapes;
+        public TransferResult Result;
+    }
+}

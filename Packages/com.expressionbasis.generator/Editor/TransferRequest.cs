@@ -1,0 +1,23 @@
+using System.Collections.Generic;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>Everything the background transfer needs, as plain data gathered on the main
+    /// thread (Unity objects may not be touched from another thread).</summary>
+    public sealed class TransferRequest
+    {
+        public string SourceNeutralFile;
+        public List<string> ShapeFiles = new List<string>();
+        public List<string> ShapeNames = new List<string>();
+        /// <summary>The target as an OBJ file, or null when <see cref="TargetMesh"/> is set.</summary>
+        public string TargetObjFile;
+        /// <summary>A Unity mesh target, already welded by position.</summary>
+        public WeldedMesh TargetMesh;
+        public string TargetName;
+        /// <summary>Null when no markers were given.</summary>
+        public List<MarkerPair> Markers;
+        public bool Pin = true;
+        /// <summary>Full paths of the OBJ per expression to write, or empty.</summary>
+        public List<string> ObjOutputFiles = new List<string>();
+    }
+}

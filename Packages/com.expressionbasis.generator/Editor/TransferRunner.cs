@@ -1,0 +1,133 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Threading;
+using System.Threading.Tasks;
+using ExpressionBasis.IO;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Pipeline;
+using ExpressionBasis.Solve;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>
+    /// Runs a transfer on a worker thread so the editor stays responsive; the window polls
+    /// <see cref="Phase"/>, <see cref="Fraction"/> and <see cref="Task"/> from EditorApplication.update.
+    /// Files are written only after the solve has finished (each whole, via AtomicFile), and a
+    /// cancel is honoured only before then, so a cancelled run leaves nothing behind.
+    /// </summary>
+    public sealed class TransferRunner
+    {
+        readonly CancellationTokenSource _cancel = new CancellationTokenSource();
+        volatile string _phase = "starting";
+        double _fraction;
+
+        public Task<TransferOutcome> Task { get; private set; }
+        public string Phase => _phase;
+        public float Fraction => (float)Volatile.Read(ref _fraction);
+
+        public void Cancel() => _cancel.Cancel();
+
+        public static TransferRunner Start(TransferRequest request)
+        {
+            var r = new TransferRunner();
+            r.Task = System.Threading.Tasks.Task.Run(() => r.Run(request, r._cancel.Token));
+            return r;
+        }
+
+        /// <summary>The transfer itself, synchronous (also what the tests call).</summary>
+        public TransferOutcome Run(TransferRequest q, CancellationToken cancel)
+        {
+            Report("reading", 0);
+            var source = ObjMesh.Read(q.SourceNeutralFile, keepLayout: false);
+            var shapes = new ObjMesh[q.ShapeFiles.Count];
+            for (int i = 0; i < shapes.Length; i++)
+            {
+                cancel.ThrowIfCancellationRequested();
+                shapes[i] = ObjMesh.Read(q.ShapeFiles[i], keepLayout: false);
+                if (shapes[i].VertexCount != source.VertexCount)
+                    throw new InputException($"{q.ShapeFiles[i]}: has {shapes[i].VertexCount} vertices but the source neutral {q.SourceNeutralFile} has {source.VertexCount}; every source expression must share the neutral's vertices");
+                Report("reading", (i + 1.0) / shapes.Length);
+            }
+
+            var outcome = new TransferOutcome
+            {
+                SourceLayout = ObjToUnityLayout.Build(source),
+                SourcePositions = source.Positions,
+                SourceTriangles = source.Triangles,
+                SourceShapes = shapes.Select(s => s.Positions).ToArray(),
+            };
+            ObjMesh targetObj = null;
+            if (q.TargetObjFile != null)
+            {
+                targetObj = ObjMesh.Read(q.TargetObjFile, keepLayout: true);
+                outcome.TargetLayout = ObjToUnityLayout.Build(targetObj);
+                outcome.TargetPositions = targetObj.Positions;
+                outcome.TargetTriangles = targetObj.Triangles;
+            }
+            else
+            {
+                outcome.TargetLayout = q.TargetMesh.Layout;
+                outcome.TargetPositions = q.TargetMesh.Positions;
+                outcome.TargetTriangles = q.TargetMesh.Triangles;
+            }
+            CheckTopology(q, source, outcome);
+            cancel.ThrowIfCancellationRequested();
+
+            var input = new TransferInput
+            {
+                SourceNeutral = source.Positions,
+                SourceTriangles = source.Triangles,
+                SourceShapes = outcome.SourceShapes,
+                TargetNeutral = outcome.TargetPositions,
+                TargetTriangles = outcome.TargetTriangles,
+            };
+            var options = new TransferOptions { Pin = q.Pin };
+            outcome.Result = DeformationTransfer.Run(input, options, (phase, f) => Report(phase, f), cancel);
+            foreach (var shape in outcome.Result.Shapes)
+                foreach (var p in shape)
+                    if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");
+            cancel.ThrowIfCancellationRequested();
+
+            // Past this point the run is not cancelled: outputs are written whole.
+            Report("writing", 0);
+            if (q.ObjOutputFiles.Count > 0)
+            {
+                var template = targetObj ?? ObjMesh.FromFaces(q.TargetName, outcome.TargetPositions, Faces(outcome.TargetTriangles));
+                for (int i = 0; i < q.ObjOutputFiles.Count; i++)
+                    AtomicFile.WriteAllText(q.ObjOutputFiles[i], MeshToString.Write(template, outcome.Result.Shapes[i]));
+            }
+            Report("done", 1);
+            return outcome;
+        }
+
+        static void CheckTopology(TransferRequest q, ObjMesh source, TransferOutcome o)
+        {
+            int targetCount = o.TargetPositions.Length;
+            string target = q.TargetObjFile ?? q.TargetName;
+            bool same = targetCount == source.VertexCount && o.TargetTriangles.AsSpan().SequenceEqual(source.Triangles);
+            if (same) return;
+            if (q.Markers == null)
+                throw new InputException(targetCount != source.VertexCount
+                    ? $"{target}: {GenerateSettingsValidation.MarkersRequiredReason(source.VertexCount, targetCount)}"
+                    : $"{target}: has the source's {targetCount} vertices but other triangles; meshes of different topology need correspondence markers");
+            var problems = MarkerValidation.Problems(q.Markers, source.VertexCount, targetCount);
+            if (problems.Count > 0) throw new InputException("correspondence markers: " + string.Join("; ", problems));
+            // The core solves different topologies only once its marker-based correspondence lands.
+            throw new InputException($"{target}: meshes of different topology are not supported by this build of the core yet (it needs the marker-based triangle correspondence); the {q.Markers.Count} markers are valid and kept");
+        }
+
+        static List<int[]> Faces(int[] triangles)
+        {
+            var faces = new List<int[]>(triangles.Length / 3);
+            for (int t = 0; t + 2 < triangles.Length; t += 3) faces.Add(new[] { triangles[t], triangles[t + 1], triangles[t + 2] });
+            return faces;
+        }
+
+        void Report(string phase, double fraction)
+        {
+            _phase = phase;
+            Volatile.Write(ref _fraction, Math.Max(0, Math.Min(1, fraction)));
+        }
+    }
+}

@@ -1,0 +1,66 @@
+using System.Collections.Generic;
+using NUnit.Framework;
+using UnityEngine;
+
+namespace ExpressionBasis.Unity.Tests
+{
+    public class ExpressionBasisPlayerTests
+    {
+        static SkinnedMeshRenderer Character(params string[] shapes)
+        {
+            var mesh = new Mesh();
+            mesh.SetVertices(new[] { new Vector3(0, 0, 0), new Vector3(1, 0, 0), new Vector3(0, 1, 0) });
+            mesh.SetTriangles(new[] { 0, 1, 2 }, 0);
+            foreach (var s in shapes) mesh.AddBlendShapeFrame(s, 100f, new Vector3[3], null, null);
+            var go = new GameObject("character");
+            var smr = go.AddComponent<SkinnedMeshRenderer>();
+            smr.sharedMesh = mesh;
+            return smr;
+        }
+
+        [Test]
+        public void ListsBlendShapesByName()
+        {
+            var smr = Character("smile", "blink");
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            Assert.That(player.Expressions, Has.Count.EqualTo(2));
+            Assert.That(player.Expressions[1].Name, Is.EqualTo("blink"));
+        }
+
+        [Test]
+        public void SetWeightMapsNameToIndexAndClamps()
+        {
+            var smr = Character("smile", "blink");
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            Assert.That(player.SetWeight("blink", 40f), Is.True);
+            Assert.That(smr.GetBlendShapeWeight(1), Is.EqualTo(40f));
+            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(0f));
+            Assert.That(player.SetWeight("SMILE", 250f), Is.True, "names also match ignoring case");
+            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(100f));
+            Assert.That(player.SetWeight("frown", 10f), Is.False);
+        }
+
+        [Test]
+        public void ApplyExpressionSetsTheMixAndZeroesTheRest()
+        {
+            var smr = Character("smile", "blink", "jaw");
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            player.SetWeight("jaw", 80f);
+            var unknown = player.ApplyExpression(new Dictionary<string, float> { ["smile"] = 60f, ["blink"] = 30f, ["pout"] = 10f });
+            Assert.That(unknown, Is.EqualTo(new[] { "pout" }));
+            Assert.That(new[] { smr.GetBlendShapeWeight(0), smr.GetBlendShapeWeight(1), smr.GetBlendShapeWeight(2) }, Is.EqualTo(new[] { 60f, 30f, 0f }));
+            player.ResetWeights();
+            Assert.That(new[] { smr.GetBlendShapeWeight(0), smr.GetBlendShapeWeight(1), smr.GetBlendShapeWeight(2) }, Is.All.EqualTo(0f));
+        }
+
+        [Test]
+        public void ExactNameWinsOverCaseInsensitiveMatch()
+        {
+            var smr = Character("Smile", "smile");
+            var map = new BlendShapeWeightMap(smr.sharedMesh);
+            Assert.That(map.IndexOf("smile"), Is.EqualTo(1));
+            Assert.That(map.IndexOf("SMILE"), Is.EqualTo(0));
+            Assert.That(BlendShapeWeightMap.Clamp(float.NaN), Is.EqualTo(0f));
+        }
+    }
+}

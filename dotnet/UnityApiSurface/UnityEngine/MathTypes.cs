@@ -1,0 +1,67 @@
+using System;
+
+namespace UnityEngine
+{
+    /// <summary>Surface of UnityEngine.Quaternion: only what the glue uses to place the preview
+    /// camera (Euler angles in degrees, Z then X then Y as Unity applies them).</summary>
+    public struct Quaternion
+    {
+        public float x, y, z, w;
+
+        public Quaternion(float x, float y, float z, float w) { this.x = x; this.y = y; this.z = z; this.w = w; }
+
+        public static Quaternion identity => new Quaternion(0, 0, 0, 1);
+
+        public static Quaternion Euler(float x, float y, float z)
+        {
+            double d = Math.PI / 360.0;
+            double cx = Math.Cos(x * d), sx = Math.Sin(x * d);
+            double cy = Math.Cos(y * d), sy = Math.Sin(y * d);
+            double cz = Math.Cos(z * d), sz = Math.Sin(z * d);
+            return new Quaternion(
+                (float)(cy * sx * cz + sy * cx * sz),
+                (float)(sy * cx * cz - cy * sx * sz),
+                (float)(cy * cx * sz - sy * sx * cz),
+                (float)(cy * cx * cz + sy * sx * sz));
+        }
+
+        public static Vector3 operator *(Quaternion rotation, Vector3 point)
+        {
+            var u = new Vector3(rotation.x, rotation.y, rotation.z);
+            var t = 2f * Vector3.Cross(u, point);
+            return point + rotation.w * t + Vector3.Cross(u, t);
+        }
+    }
+
+    /// <summary>Surface of UnityEngine.Matrix4x4: opaque here; the preview passes it to the renderer.</summary>
+    public struct Matrix4x4
+    {
+        public static Matrix4x4 identity => new Matrix4x4();
+        public static Matrix4x4 TRS(Vector3 pos, Quaternion q, Vector3 s) => new Matrix4x4();
+    }
+
+    public struct Ray
+    {
+        public Ray(Vector3 origin, Vector3 direction) { this.origin = origin; this.direction = direction.normalized; }
+        public Vector3 origin { get; set; }
+        public Vector3 direction { get; set; }
+    }
+
+    public struct Rect
+    {
+        public Rect(float x, float y, float width, float height) { this.x = x; this.y = y; this.width = width; this.height = height; }
+        public float x { get; set; }
+        public float y { get; set; }
+        public float width { get; set; }
+        public float height { get; set; }
+        public bool Contains(Vector2 point) => point.x >= x && point.x < x + width && point.y >= y && point.y < y + height;
+    }
+
+    public struct Color
+    {
+        public float r, g, b, a;
+        public Color(float r, float g, float b) { this.r = r; this.g = g; this.b = b; a = 1; }
+        public static Color yellow => new Color(1f, 235f / 255f, 4f / 255f);
+        public static Color cyan => new Color(0f, 1f, 1f);
+    }
+}
