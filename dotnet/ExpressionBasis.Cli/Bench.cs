@@ -21,12 +21,17 @@ namespace ExpressionBasis.Cli
         public const string Usage =
 @"usage: expression-basis bench [generate's arguments]
        expression-basis bench --ict DIR [--no-reference]
+       expression-basis bench --ict-face DIR
 
 Runs generate and prints the time of each phase (read, gradient operator, factorization,
 solve, write) and the peak memory. --ict DIR runs the ICT Face Model from DIR: its 57
 expression meshes of the generic neutral onto neutral + Σ wᵢ (identityᵢ − neutral) over
 identity000–009 with fixed seeded weights. Unless --no-reference, it then times a
-per-expression factorization on the same input for comparison.";
+per-expression factorization on the same input for comparison.
+--ict-face DIR times the different-topology path on the ICT face (vertices 0–9408): the
+correspondence from the 68 landmarks onto a re-tessellated copy of a seeded identity, the
+transfer of all 57 expressions through M against the same-topology transfer of that face,
+and both again for a target with 4× the vertices (midpoint subdivision).";
 
         public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err)
         {
@@ -37,6 +42,11 @@ per-expression factorization on the same input for comparison.";
                 var rest = args.Where(a => a != "--no-reference").ToList();
                 GenerateOptions options;
                 string temp = null;
+                if (rest.Count >= 1 && rest[0] == "--ict-face")
+                {
+                    if (rest.Count != 2) throw new UsageException("--ict-face needs the folder of the ICT Face Model");
+                    return IctFaceBench.Run(rest[1], output, err);
+                }
                 if (rest.Count >= 1 && rest[0] == "--ict")
                 {
                     if (rest.Count != 2) throw new UsageException("--ict needs the folder of the ICT Face Model");

@@ -19,7 +19,7 @@ namespace ExpressionBasis.Tests.Correspondence
         [Test]
         public void SubdividedTargetWithTheExactMapReproducesSubdividedExpressions()
         {
-            var sub = new Subdivision(Source.VertexCount, Source.Triangles);
+            var sub = new MidpointSubdivision(Source.VertexCount, Source.Triangles);
             var target = sub.Apply(Source.Positions);
             var input = new TransferInput
             {
@@ -39,7 +39,7 @@ namespace ExpressionBasis.Tests.Correspondence
         [Test]
         public void SubdividedTargetFromMarkersReproducesSubdividedExpressionsClosely()
         {
-            var sub = new Subdivision(Source.VertexCount, Source.Triangles);
+            var sub = new MidpointSubdivision(Source.VertexCount, Source.Triangles);
             var rx = new Mat3(1, 0, 0, 0, 0, -1, 0, 1, 0);
             Func<Vec3, Vec3> f = p => 0.01 * (rx * p) + new Vec3(1, 2, 3);
             var target = Procedural.Map(sub.Apply(Source.Positions), f);

@@ -2,11 +2,11 @@ using System.Collections.Generic;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 
-namespace ExpressionBasis.Tests
+namespace ExpressionBasis.Samples
 {
     /// <summary>1-to-4 midpoint subdivision of a triangle mesh: the original vertices first (same
     /// indices), then one vertex per edge. Knows its own exact M and vertex correspondence.</summary>
-    public sealed class Subdivision
+    public sealed class MidpointSubdivision
     {
         public int[] Triangles { get; }
         public int[] Parent { get; }
@@ -16,7 +16,7 @@ namespace ExpressionBasis.Tests
         public int OriginalCount { get; }
         public int VertexCount => OriginalCount + EdgeA.Count;
 
-        public Subdivision(int vertexCount, int[] triangles)
+        public MidpointSubdivision(int vertexCount, int[] triangles)
         {
             OriginalCount = vertexCount;
             var mid = new Dictionary<long, int>();

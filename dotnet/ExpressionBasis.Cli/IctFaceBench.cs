@@ -1,0 +1,93 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Pipeline;
+using ExpressionBasis.Samples;
+using ExpressionBasis.Solve;
+
+namespace ExpressionBasis.Cli
+{
+    /// <summary>`bench --ict-face`: the different-topology path, measured against the
+    /// same-topology transfer of the same face in the same run.</summary>
+    public static class IctFaceBench
+    {
+        public static int Run(string ict, TextWriter output, TextWriter err)
+        {
+            if (!File.Exists(Path.Combine(ict, "generic_neutral_mesh.obj")))
+                throw new UsageException($"{ict}: no generic_neutral_mesh.obj: not the ICT Face Model folder");
+            var full = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var face = IctFace.Extract(full, "face");
+            var files = Directory.GetFiles(ict, "*.obj").Where(f =>
+            {
+                var n = Path.GetFileNameWithoutExtension(f);
+                return n != "generic_neutral_mesh" && !n.StartsWith("identity", StringComparison.Ordinal);
+            }).OrderBy(f => f, StringComparer.Ordinal).ToList();
+            var shapes = files.Select(f => IctFace.ExtractPositions(ObjMesh.Read(f, keepLayout: false).Positions)).ToList();
+            var identityFace = IctFace.ExtractPositions(IctTarget.Build(ict).Positions);
+            var sameTopology = face.WithPositions(identityFace);
+            var retessellated = IctFace.Retessellate(sameTopology, 7, out var permutation);
+            var markers = IctFace.Landmarks(ict, permutation);
+            var sub = new MidpointSubdivision(retessellated.VertexCount, retessellated.Triangles);
+            var subdivided = sub.Apply(retessellated.Positions);
+
+            output.WriteLine($"ICT face: {face.VertexCount} vertices, {face.TriangleCount} triangles; {shapes.Count} expressions; 68 landmark markers; cores: {Environment.ProcessorCount}");
+            // Warm-up (JIT) on the same input.
+            Transfer(face, shapes, sameTopology.Positions, sameTopology.Triangles, null);
+
+            var (referenceSeconds, reference) = Transfer(face, shapes, sameTopology.Positions, sameTopology.Triangles, null);
+            output.WriteLine($"same topology (reference): transfer {referenceSeconds:F3} s");
+            foreach (var kv in reference.Timings) output.WriteLine($"    {kv.Key,-20}{kv.Value,8:F3}");
+            output.WriteLine($"    unknowns {reference.FreeVertexCount}, pinned {reference.PinnedCount}");
+
+            foreach (var (label, positions, triangles) in new[]
+            {
+                ("re-tessellated", retessellated.Positions, retessellated.Triangles),
+                ("re-tessellated, 4x vertices", subdivided, sub.Triangles),
+            })
+            {
+                var clock = Stopwatch.StartNew();
+                var c = MeshCorrespondence.Compute(face.Positions, face.Triangles, positions, triangles, markers, "landmarks");
+                double correspondence = clock.Elapsed.TotalSeconds;
+                var (seconds, result) = Transfer(face, shapes, positions, triangles, c);
+                var last = c.Rounds.Last();
+                output.WriteLine($"{label}: {positions.Length} vertices, {triangles.Length / 3} triangles; M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
+                output.WriteLine($"  correspondence {correspondence:F3} s ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"  transfer through M {seconds:F3} s = {seconds / referenceSeconds:F2}x the same-topology transfer");
+                foreach (var kv in result.Timings) output.WriteLine($"    {kv.Key,-20}{kv.Value,8:F3}");
+                output.WriteLine($"    unknowns {result.FreeVertexCount}, pinned {result.PinnedCount}");
+            }
+            output.WriteLine($"peak memory (working set): {Process.GetCurrentProcess().PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
+            return 0;
+        }
+
+        /// <summary>Operator, factorization, right-hand sides and solve (not the measuring): the
+        /// fastest of three runs, so another process's burst does not decide the ratio.</summary>
+        static (double seconds, TransferResult result) Transfer(ObjMesh source, List<Vec3[]> shapes, Vec3[] target, int[] triangles, MeshCorrespondence c)
+        {
+            (double, TransferResult) best = (double.MaxValue, null);
+            for (int i = 0; i < 3; i++)
+            {
+                var r = TransferOnce(source, shapes, target, triangles, c);
+                if (r.seconds < best.Item1) best = r;
+            }
+            return best;
+        }
+
+        static (double seconds, TransferResult result) TransferOnce(ObjMesh source, List<Vec3[]> shapes, Vec3[] target, int[] triangles, MeshCorrespondence c)
+        {
+            var result = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = source.Positions, SourceTriangles = source.Triangles, SourceShapes = shapes,
+                TargetNeutral = target, TargetTriangles = triangles,
+                Map = c?.Map, Vertices = c?.Vertices, Alignment = c?.Alignment, DeformedSource = c?.DeformedSource,
+            });
+            double seconds = result.Timings.Where(kv => kv.Key != "measure").Sum(kv => kv.Value);
+            return (seconds, result);
+        }
+    }
+}
