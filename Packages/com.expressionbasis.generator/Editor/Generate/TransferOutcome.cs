@@ -1,3 +1,4 @@
+using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.Solve;
 
@@ -15,5 +16,7 @@ namespace ExpressionBasis.Unity.EditorTools
         public int[] SourceTriangles;
         public Vec3[][] SourceShapes;
         public TransferResult Result;
+        /// <summary>The marker-based correspondence, when the meshes differ in topology; else null.</summary>
+        public MeshCorrespondence Correspondence;
     }
 }

@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using ExpressionBasis.Correspondence;
 
 namespace ExpressionBasis.Unity.EditorTools
 {
@@ -14,8 +15,11 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <summary>A Unity mesh target, already welded by position.</summary>
         public WeldedMesh TargetMesh;
         public string TargetName;
-        /// <summary>Null when no markers were given.</summary>
-        public List<MarkerPair> Markers;
+        /// <summary>The correspondence markers (a copy of the asset's pairs); null when none were
+        /// given. Used only when the meshes differ in topology.</summary>
+        public MarkerSet Markers;
+        /// <summary>Names the markers in messages (the asset's path).</summary>
+        public string MarkersName = "correspondence markers";
         public bool Pin = true;
         /// <summary>Full paths of the OBJ per expression to write, or empty.</summary>
         public List<string> ObjOutputFiles = new List<string>();

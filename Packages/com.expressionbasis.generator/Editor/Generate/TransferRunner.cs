@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Linq;
 using System.Threading;
 using System.Threading.Tasks;
+using ExpressionBasis.Correspondence;
 using ExpressionBasis.IO;
 using ExpressionBasis.Meshes;
 using ExpressionBasis.Pipeline;
@@ -15,6 +16,9 @@ namespace ExpressionBasis.Unity.EditorTools
     /// <see cref="Phase"/>, <see cref="Fraction"/> and <see cref="Task"/> from EditorApplication.update.
     /// Files are written only after the solve has finished (each whole, via AtomicFile), and a
     /// cancel is honoured only before then, so a cancelled run leaves nothing behind.
+    /// Meshes of different topology (other vertex counts or triangles, such as a Unity mesh
+    /// whose vertices are not in the file's order) go through the core's marker-based
+    /// correspondence first, then the transfer through its triangle map M.
     /// </summary>
     public sealed class TransferRunner
     {
@@ -25,6 +29,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public Task<TransferOutcome> Task { get; private set; }
         public string Phase => _phase;
         public float Fraction => (float)Volatile.Read(ref _fraction);
+
+        /// <summary>Also told every phase and fraction (on the worker thread), for logs and tests.</summary>
+        public Action<string, double> Progress { get; set; }
 
         public void Cancel() => _cancel.Cancel();
 
@@ -71,7 +78,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 outcome.TargetPositions = q.TargetMesh.Positions;
                 outcome.TargetTriangles = q.TargetMesh.Triangles;
             }
-            CheckTopology(q, source, outcome);
+            bool sameTopology = SameTopology(q, source, outcome);
             cancel.ThrowIfCancellationRequested();
 
             var input = new TransferInput
@@ -82,6 +89,16 @@ namespace ExpressionBasis.Unity.EditorTools
                 TargetNeutral = outcome.TargetPositions,
                 TargetTriangles = outcome.TargetTriangles,
             };
+            if (!sameTopology)
+            {
+                var c = Correspond(q, source, outcome, cancel);
+                outcome.Correspondence = c;
+                input.Map = c.Map;
+                input.Vertices = c.Vertices;
+                input.Alignment = c.Alignment;
+                input.DeformedSource = c.DeformedSource;
+                cancel.ThrowIfCancellationRequested();
+            }
             var options = new TransferOptions { Pin = q.Pin };
             outcome.Result = DeformationTransfer.Run(input, options, (phase, f) => Report(phase, f), cancel);
             foreach (var shape in outcome.Result.Shapes)
@@ -101,20 +118,36 @@ namespace ExpressionBasis.Unity.EditorTools
             return outcome;
         }
 
-        static void CheckTopology(TransferRequest q, ObjMesh source, TransferOutcome o)
+        /// <summary>True when vertex i of the source is vertex i of the target (same counts and
+        /// triangles); otherwise markers are required, and their absence is an error.</summary>
+        static bool SameTopology(TransferRequest q, ObjMesh source, TransferOutcome o)
         {
             int targetCount = o.TargetPositions.Length;
             string target = q.TargetObjFile ?? q.TargetName;
-            bool same = targetCount == source.VertexCount && o.TargetTriangles.AsSpan().SequenceEqual(source.Triangles);
-            if (same) return;
+            if (targetCount == source.VertexCount && o.TargetTriangles.AsSpan().SequenceEqual(source.Triangles)) return true;
             if (q.Markers == null)
                 throw new InputException(targetCount != source.VertexCount
                     ? $"{target}: {GenerateSettingsValidation.MarkersRequiredReason(source.VertexCount, targetCount)}"
-                    : $"{target}: has the source's {targetCount} vertices but other triangles; meshes of different topology need correspondence markers");
-            var problems = MarkerValidation.Problems(q.Markers, source.VertexCount, targetCount);
-            if (problems.Count > 0) throw new InputException("correspondence markers: " + string.Join("; ", problems));
-            // The core solves different topologies only once its marker-based correspondence lands.
-            throw new InputException($"{target}: meshes of different topology are not supported by this build of the core yet (it needs the marker-based triangle correspondence); the {q.Markers.Count} markers are valid and kept");
+                    : $"{target}: has the source's {targetCount} vertices but other triangles (a Unity mesh's vertices are not in the OBJ file's order); meshes of different topology need correspondence markers");
+            return false;
+        }
+
+        /// <summary>The core's correspondence from the markers: bad markers throw
+        /// <see cref="MarkerException"/> naming the markers and the pair; each round reports its
+        /// progress; the token is honoured between and within rounds.</summary>
+        MeshCorrespondence Correspond(TransferRequest q, ObjMesh source, TransferOutcome o, CancellationToken cancel)
+        {
+            var options = new CorrespondenceOptions();
+            int rounds = 1 + options.ClosestPointWeights.Length, done = 0;
+            Report($"correspondence from {q.Markers.Pairs.Count} markers: deforming the source onto the target", 0);
+            return MeshCorrespondence.Compute(source.Positions, source.Triangles, o.TargetPositions, o.TargetTriangles,
+                q.Markers, q.MarkersName, options, round =>
+                {
+                    done++;
+                    Report(FormattableString.Invariant(
+                        $"correspondence: round {done}/{rounds} done (distance to target: mean {round.MeanDistance:P2}, max {round.MaxDistance:P2} of the diagonal)"),
+                        (double)done / rounds);
+                }, cancel);
         }
 
         static List<int[]> Faces(int[] triangles)
@@ -128,6 +161,7 @@ namespace ExpressionBasis.Unity.EditorTools
         {
             _phase = phase;
             Volatile.Write(ref _fraction, Math.Max(0, Math.Min(1, fraction)));
+            Progress?.Invoke(phase, fraction);
         }
     }
 }

@@ -1,4 +1,5 @@
 using System.IO;
+using ExpressionBasis.Correspondence;
 using UnityEditor;
 using UnityEngine;
 
@@ -50,7 +51,7 @@ namespace ExpressionBasis.Unity.EditorTools
             for (int i = 0; i < markers.Pairs.Count; i++)
             {
                 EditorGUILayout.BeginHorizontal();
-                EditorGUILayout.LabelField((i == _selected ? "▶ " : "") + $"{i + 1}. {markers.Pairs[i]}");
+                EditorGUILayout.LabelField((i == _selected ? "▶ " : "") + $"{i + 1}. {Describe(markers.Pairs[i])}");
                 if (GUILayout.Button("Select", GUILayout.Width(60f))) { _selected = i; SceneView.RepaintAll(); }
                 if (GUILayout.Button("✕", GUILayout.Width(24f)))
                 {
@@ -136,15 +137,17 @@ namespace ExpressionBasis.Unity.EditorTools
             if (string.IsNullOrEmpty(path)) return;
             try
             {
-                var json = File.ReadAllText(path);
-                MarkerJson.Read(json, path); // check first so a bad file changes nothing, not even Undo
+                var set = MarkerSet.Read(path); // read first so a bad file changes nothing, not even Undo
                 Undo.RecordObject(markers, "Import Markers");
-                markers.LoadJson(json, path);
+                markers.SetPairs(set);
                 EditorUtility.SetDirty(markers);
                 _message = null;
             }
             catch (System.Exception e) { _message = ErrorText.Describe(e); }
         }
+
+        static string Describe(MarkerPair p) =>
+            p.Name == null ? $"{p.Source} → {p.Target}" : $"{p.Source} → {p.Target} ({p.Name})";
 
         void Export()
         {

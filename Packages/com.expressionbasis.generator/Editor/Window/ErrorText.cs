@@ -1,4 +1,5 @@
 using System;
+using ExpressionBasis.Correspondence;
 using ExpressionBasis.Meshes;
 
 namespace ExpressionBasis.Unity.EditorTools
@@ -14,7 +15,7 @@ namespace ExpressionBasis.Unity.EditorTools
             switch (e)
             {
                 case ObjFormatException o: return o.Message;
-                case MarkerFormatException m: return m.Message;
+                case MarkerException m: return "Correspondence markers: " + m.Message;
                 case OperationCanceledException _: return "Cancelled: nothing was written.";
                 default: return e.Message;
             }

@@ -128,7 +128,15 @@ namespace ExpressionBasis.Unity.EditorTools
                 SourceVertexCount = _counts.Count(sourcePath),
                 TargetVertexCount = targetMesh != null ? _counts.Count(targetMesh) : _counts.Count(s_TargetOrNull(targetPath)),
             };
+            if (markers != null && s.SourceVertexCount >= 0 && s.TargetVertexCount >= 0)
+                s.MarkerProblems = markers.Validate(s.SourceVertexCount, s.TargetVertexCount);
             return s;
+        }
+
+        static string MarkersName(CorrespondenceMarkers m)
+        {
+            string path = AssetDatabase.GetAssetPath(m);
+            return string.IsNullOrEmpty(path) ? m.name : path;
         }
 
         static string s_TargetOrNull(string path) => ShapeList.IsObj(path) ? path : null;
@@ -151,7 +159,9 @@ namespace ExpressionBasis.Unity.EditorTools
                 // Unity meshes may only be read on the main thread: weld here, solve there.
                 TargetMesh = s.TargetObjPath == null ? MeshWelder.Weld(TargetResolver.MeshOf(targetNeutral)) : null,
                 TargetName = s.TargetName,
-                Markers = markers != null ? markers.Pairs.ToList() : null,
+                // A copy: the asset may change (or Undo) while the worker thread runs.
+                Markers = markers != null ? markers.ToMarkerSet() : null,
+                MarkersName = markers != null ? MarkersName(markers) : null,
                 Pin = s.Pin,
                 ObjOutputFiles = plan.ObjPaths.Select(Path.GetFullPath).ToList(),
             };

@@ -14,6 +14,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public bool TargetIsMesh;
         public string TargetName;
         public bool HasMarkers;
+        /// <summary>The markers' problems against the two vertex counts (the core's
+        /// MarkerSet.Validate: out of range, duplicates, by pair number); empty when none or unknown.</summary>
+        public List<string> MarkerProblems = new List<string>();
         public string OutputFolder = "Assets/ExpressionBasis";
         public bool Pin = true;
         public bool WriteObjs;
@@ -40,6 +43,10 @@ namespace ExpressionBasis.Unity.EditorTools
                 p.Add("Choose the target neutral (an OBJ asset, or a Mesh or SkinnedMeshRenderer from the scene).");
             if (s.SourceVertexCount >= 0 && s.TargetVertexCount >= 0 && s.SourceVertexCount != s.TargetVertexCount && !s.HasMarkers)
                 p.Add(MarkersRequiredReason(s.SourceVertexCount, s.TargetVertexCount));
+            // Markers are used when the topologies differ; then their problems stop Generate here,
+            // before the solve (the correspondence checks the rest: degenerate, too few, unmarked pieces).
+            if (s.SourceVertexCount >= 0 && s.TargetVertexCount >= 0 && s.SourceVertexCount != s.TargetVertexCount && s.HasMarkers)
+                foreach (var m in s.MarkerProblems) p.Add("Correspondence markers: " + m);
             if (!IsUnderAssets(s.OutputFolder))
                 p.Add("The output folder must be inside the project's Assets folder (for example Assets/ExpressionBasis).");
             return p;

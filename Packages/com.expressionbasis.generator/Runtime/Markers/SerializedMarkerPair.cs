@@ -1,35 +1,32 @@
 using System;
+using ExpressionBasis.Correspondence;
 using UnityEngine;
 
 namespace ExpressionBasis.Unity
 {
-    /// <summary>One correspondence marker: a source vertex and the target vertex it matches
-    /// (OBJ position indices, 0-based), optionally named ("left mouth corner").</summary>
+    /// <summary>
+    /// How a <see cref="CorrespondenceMarkers"/> asset stores one marker: the core's
+    /// <see cref="MarkerPair"/> (a readonly struct Unity cannot serialize) as plain serialized
+    /// fields. Everything else — validation, the JSON file — is the core's.
+    /// </summary>
     [Serializable]
-    public sealed class MarkerPair : IEquatable<MarkerPair>
+    public struct SerializedMarkerPair
     {
         [SerializeField] int source;
         [SerializeField] int target;
         [SerializeField] string name;
 
-        public MarkerPair() { }
-
-        public MarkerPair(int source, int target, string name = null)
+        public SerializedMarkerPair(MarkerPair pair)
         {
-            this.source = source;
-            this.target = target;
-            this.name = string.IsNullOrEmpty(name) ? null : name;
+            source = pair.Source;
+            target = pair.Target;
+            name = pair.Name;
         }
 
-        public int Source => source;
-        public int Target => target;
-        /// <summary>Null when unnamed (Unity serializes null strings as empty ones).</summary>
-        public string Name => string.IsNullOrEmpty(name) ? null : name;
+        /// <summary>The core's pair; Unity stores a missing name as "", which reads back as none.</summary>
+        public MarkerPair ToCore() => new MarkerPair(source, target, string.IsNullOrEmpty(name) ? null : name);
 
-        public bool Equals(MarkerPair other) =>
-            other != null && other.source == source && other.target == target && other.Name == Name;
-        public override bool Equals(object obj) => Equals(obj as MarkerPair);
-        public override int GetHashCode() => (source * 397) ^ target;
-        public override string ToString() => Name == null ? $"{source} → {target}" : $"{source} → {target} ({Name})";
+        public static implicit operator MarkerPair(SerializedMarkerPair p) => p.ToCore();
+        public static implicit operator SerializedMarkerPair(MarkerPair p) => new SerializedMarkerPair(p);
     }
 }

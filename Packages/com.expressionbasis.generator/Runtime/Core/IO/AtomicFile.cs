@@ -13,7 +13,16 @@ namespace ExpressionBasis.IO
         public static void WriteAllText(string path, string text) => Write(path, w => w.Write(text));
 
         /// <summary>Streams the content through a writer into the temporary file, then renames it.</summary>
-        public static void Write(string path, Action<TextWriter> write)
+        public static void Write(string path, Action<TextWriter> write) => Commit(path, temp =>
+        {
+            using (var stream = new FileStream(temp, FileMode.CreateNew, FileAccess.Write, FileShare.None, 1 << 16))
+            using (var writer = new StreamWriter(stream, Utf8NoBom, 1 << 16))
+                write(writer);
+        });
+
+        public static void WriteBytes(string path, byte[] bytes) => Commit(path, temp => File.WriteAllBytes(temp, bytes));
+
+        static void Commit(string path, Action<string> writeTemporary)
         {
             var full = Path.GetFullPath(path);
             var dir = Path.GetDirectoryName(full);
@@ -21,9 +30,7 @@ namespace ExpressionBasis.IO
             var temp = Path.Combine(dir ?? ".", "." + Path.GetFileName(full) + "." + Guid.NewGuid().ToString("N").Substring(0, 8) + ".tmp");
             try
             {
-                using (var stream = new FileStream(temp, FileMode.CreateNew, FileAccess.Write, FileShare.None, 1 << 16))
-                using (var writer = new StreamWriter(stream, Utf8NoBom, 1 << 16))
-                    write(writer);
+                writeTemporary(temp);
                 if (File.Exists(full)) File.Replace(temp, full, null);
                 else File.Move(temp, full);
             }

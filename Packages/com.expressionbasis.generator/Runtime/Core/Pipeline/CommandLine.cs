@@ -17,7 +17,8 @@ namespace ExpressionBasis.Pipeline
         public const string GenerateUsage =
 @"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
                                 [--markers M.json | --map map.json] [--no-pin] [--pin-tolerance F]
-                                [--no-align] [--report R.json] [--gltf G.gltf] [--threads N] [--quiet]
+                                [--no-align] [--report R.json] [--gltf G.gltf] [--preview P.png]
+                                [--threads N] [--quiet]
 
 Gives the target neutral the source's expressions by deformation transfer and writes
 DIR/<shape>.obj for each source shape (named by the file's stem).
@@ -35,6 +36,8 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --no-align               do not align the source to the target (similarity transform)
   --report R.json          write a JSON report (per-shape displacement and residual, timings)
   --gltf G.gltf            also write a glTF 2.0 file with one morph target per expression
+  --preview P.png          also write a contact sheet: source neutral and expressions above the
+                           target's, seen from the front (+z, y up)
   --threads N              cores to use (default 0: all)
   --quiet                  no progress on stderr
 
@@ -143,11 +146,13 @@ commands:
                 OutputFolder = Path.Combine(root, "output"),
                 ReportPath = Path.Combine(root, "report.json"),
                 GltfPath = Path.Combine(root, "target_expressions.gltf"),
+                PreviewPath = Path.Combine(root, "contact_sheet.png"),
             };
             options.SourceShapes.Add(Path.Combine(input, "source_expressions"));
             int code = Generate(options, output, err);
             output.WriteLine($"sample inputs: {input}");
             output.WriteLine($"glTF with morph targets: {options.GltfPath}");
+            output.WriteLine($"contact sheet: {options.PreviewPath}");
             return code;
         }
 
@@ -223,6 +228,7 @@ commands:
                     case "--out": o.OutputFolder = Value(args, ref i); break;
                     case "--report": o.ReportPath = Value(args, ref i); break;
                     case "--gltf": o.GltfPath = Value(args, ref i); break;
+                    case "--preview": o.PreviewPath = Value(args, ref i); break;
                     case "--markers": o.MarkersPath = Value(args, ref i); break;
                     case "--map": o.MapPath = Value(args, ref i); break;
                     case "--no-pin": o.Pin = false; break;

@@ -63,7 +63,7 @@ namespace ExpressionBasis.Pipeline
             inputs.AddRange(shapePaths);
             if (o.MarkersPath != null) inputs.Add(o.MarkersPath);
             if (o.MapPath != null) inputs.Add(o.MapPath);
-            foreach (var output in outputs.Concat(new[] { o.ReportPath, o.GltfPath }).Where(p => p != null))
+            foreach (var output in outputs.Concat(new[] { o.ReportPath, o.GltfPath, o.PreviewPath }).Where(p => p != null))
                 foreach (var inputPath in inputs)
                     if (AtomicFile.SamePath(output, inputPath))
                         throw new UsageException($"output {output} would overwrite the input {inputPath}; choose another --out");
@@ -118,12 +118,18 @@ namespace ExpressionBasis.Pipeline
 
             Log.WriteLine($"solving {shapes.Length} expressions on {target.VertexCount} vertices, {target.TriangleCount} triangles");
             var options = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads };
-            int lastPercent = -1;
+            int lastQuarter = 0;
+            var gate = new object();
             Result = DeformationTransfer.Run(input, options, (phase, f) =>
             {
-                int percent = (int)(f * 100);
-                if (phase == "source gradients" && percent / 25 != lastPercent / 25) { lastPercent = percent; Log.WriteLine($"  {phase} {percent}%"); }
-                else if (f == 0) Log.WriteLine($"  {phase}");
+                lock (gate)
+                {
+                    if (f == 0) { Log.WriteLine($"  {phase}"); lastQuarter = 0; return; }
+                    int quarter = (int)(f * 4);
+                    if (quarter <= lastQuarter) return;
+                    lastQuarter = quarter;
+                    Log.WriteLine($"  {phase} {25 * quarter}%");
+                }
             }, Cancel);
             Timings.AddRange(Result.Timings);
             clock.Restart();
@@ -137,6 +143,25 @@ namespace ExpressionBasis.Pipeline
             Parallel.For(0, outputs.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
                 AtomicFile.Write(outputs[i], w => MeshToString.Write(w, target, Result.Shapes[i])));
             WrittenFiles.AddRange(outputs);
+            if (o.PreviewPath != null)
+            {
+                var rows = new List<ContactSheet.Row>
+                {
+                    new ContactSheet.Row { Label = "source", Triangles = sourceNeutral.Triangles, Colour = (150, 175, 205) },
+                    new ContactSheet.Row
+                    {
+                        Label = "target", Triangles = target.Triangles, Colour = (215, 175, 150),
+                        Forward = Result.Alignment.Rotation * new Vec3(0, 0, -1), Up = Result.Alignment.Rotation * new Vec3(0, 1, 0),
+                    },
+                };
+                rows[0].Frames.Add(sourceNeutral.Positions);
+                rows[0].Frames.AddRange(shapes);
+                rows[1].Frames.Add(target.Positions);
+                rows[1].Frames.AddRange(Result.Shapes);
+                var png = ContactSheet.Render(rows);
+                AtomicFile.WriteBytes(o.PreviewPath, png);
+                WrittenFiles.Add(o.PreviewPath);
+            }
             if (o.GltfPath != null)
             {
                 AtomicFile.WriteAllText(o.GltfPath, GltfWriter.Write(target, Result.Shapes, names));
