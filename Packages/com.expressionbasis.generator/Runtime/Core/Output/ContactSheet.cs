@@ -51,15 +51,31 @@ namespace ExpressionBasis.Output
                 }
                 double scale = 0.9 * cell / Math.Max(hi.X - lo.X, hi.Y - lo.Y);
                 var centre = 0.5 * (lo + hi);
+                // Motion is tinted: red where a vertex moves most (the row's largest motion is full red).
+                double largest = 0;
+                var motion = new double[row.Frames.Count][];
                 for (int c = 0; c < row.Frames.Count; c++)
-                    Draw(rgb, width, c * cell, ri * cell, cell, row.Frames[c], row.Triangles, right, upAxis, forward, scale, centre, row.Colour);
+                {
+                    motion[c] = new double[row.Frames[c].Length];
+                    for (int v = 0; v < motion[c].Length; v++)
+                    {
+                        motion[c][v] = (row.Frames[c][v] - row.Frames[0][v]).Length;
+                        largest = Math.Max(largest, motion[c][v]);
+                    }
+                }
+                for (int c = 0; c < row.Frames.Count; c++)
+                {
+                    if (largest > 0) for (int v = 0; v < motion[c].Length; v++) motion[c][v] /= largest;
+                    Draw(rgb, width, c * cell, ri * cell, cell, row.Frames[c], row.Triangles, right, upAxis, forward, scale, centre, row.Colour, motion[c]);
+                }
             }
             return PngWriter.Encode(width, height, rgb);
         }
 
         static void Draw(byte[] rgb, int width, int x0, int y0, int cell, Vec3[] p, int[] tri, Vec3 right, Vec3 up, Vec3 forward,
-                         double scale, Vec3 centre, (byte r, byte g, byte b) colour)
+                         double scale, Vec3 centre, (byte r, byte g, byte b) colour, double[] motion)
         {
+            var normals = MeshAdjacency.VertexNormals(p, tri);
             var depth = new double[cell * cell];
             for (int i = 0; i < depth.Length; i++) depth[i] = double.MaxValue;
             var light = (-forward + 0.6 * up + 0.4 * right).Normalized();
@@ -71,9 +87,6 @@ namespace ExpressionBasis.Output
             for (int t = 0; t < tri.Length / 3; t++)
             {
                 int ia = tri[3 * t], ib = tri[3 * t + 1], ic = tri[3 * t + 2];
-                var n = Vec3.Cross(p[ib] - p[ia], p[ic] - p[ia]).Normalized();
-                double shade = Math.Abs(Vec3.Dot(n, light));
-                shade = 0.15 + 0.85 * shade;
                 Vec3 a = screen[ia], b = screen[ib], c = screen[ic];
                 int minX = Math.Max(0, (int)Math.Floor(Math.Min(a.X, Math.Min(b.X, c.X))));
                 int maxX = Math.Min(cell - 1, (int)Math.Ceiling(Math.Max(a.X, Math.Max(b.X, c.X))));
@@ -93,10 +106,14 @@ namespace ExpressionBasis.Output
                         int k = y * cell + x;
                         if (z >= depth[k]) continue;
                         depth[k] = z;
+                        // Gouraud: interpolated vertex normals, Lambert plus a little ambient.
+                        var n = (w0 * normals[ia] + w1 * normals[ib] + w2 * normals[ic]).Normalized();
+                        double shade = 0.2 + 0.8 * Math.Max(0, Math.Abs(Vec3.Dot(n, light)));
+                        double heat = Math.Min(1, w0 * motion[ia] + w1 * motion[ib] + w2 * motion[ic]);
                         int o = 3 * ((y0 + y) * width + x0 + x);
-                        rgb[o] = (byte)(colour.r * shade);
-                        rgb[o + 1] = (byte)(colour.g * shade);
-                        rgb[o + 2] = (byte)(colour.b * shade);
+                        rgb[o] = (byte)(shade * (colour.r + heat * (235 - colour.r)));
+                        rgb[o + 1] = (byte)(shade * (colour.g + heat * (60 - colour.g)));
+                        rgb[o + 2] = (byte)(shade * (colour.b + heat * (50 - colour.b)));
                     }
             }
         }
