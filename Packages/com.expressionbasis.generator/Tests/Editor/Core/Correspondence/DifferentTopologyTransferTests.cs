@@ -68,20 +68,10 @@ namespace ExpressionBasis.Tests.Correspondence
         {
             // The same head at another resolution (40 × 56 instead of 48 × 64 quads, eyes 8 × 12):
             // the truth is known at every target vertex because the head is parametric.
-            var p = SampleHead.SourceProportions.WithResolution(40, 56, 8, 12);
+            var p = Procedural.OtherTessellation;
             var target = SampleHead.Neutral(p, "t");
             var truth = SampleHead.ExpressionNames.Select(e => SampleHead.Expression(p, e, e).Positions).ToList();
-            // Markers where both grids have a vertex: rings 6k ↔ 5k, segments 8j ↔ 7j, and the eye poles.
-            var markers = new MarkerSet();
-            for (int k = 1; k <= 7; k++)
-                for (int j = 0; j < 8; j++)
-                    markers.Pairs.Add(new MarkerPair(1 + (6 * k - 1) * 64 + 8 * j, 1 + (5 * k - 1) * 56 + 7 * j));
-            int sHead = 2 + 47 * 64, tHead = 2 + 39 * 56, sEye = 2 + 9 * 16, tEye = 2 + 7 * 12;
-            for (int eye = 0; eye < 2; eye++)
-            {
-                markers.Pairs.Add(new MarkerPair(sHead + eye * sEye, tHead + eye * tEye));               // pupil
-                markers.Pairs.Add(new MarkerPair(sHead + eye * sEye + sEye - 1, tHead + eye * tEye + tEye - 1)); // back
-            }
+            var markers = Procedural.OtherTessellationMarkers();
             var c = MeshCorrespondence.Compute(Source.Positions, Source.Triangles, target.Positions, target.Triangles, markers, "markers");
             var result = DeformationTransfer.Run(new TransferInput
             {

@@ -17,20 +17,10 @@ namespace ExpressionBasis.Tests.Correspondence
         {
             var input = temp.File("input");
             Pipeline.CommandLine.WriteSample(input);
-            var p = SampleHead.SourceProportions.WithResolution(40, 56, 8, 12);
-            var target = SampleHead.Neutral(p, "t");
+            var target = SampleHead.Neutral(Procedural.OtherTessellation, "t");
             var targetPath = temp.File("other_tessellation.obj");
             File.WriteAllText(targetPath, MeshToString.Write(target, target.Positions));
-            var markers = new MarkerSet();
-            for (int k = 1; k <= 7; k++)
-                for (int j = 0; j < 8; j++)
-                    markers.Pairs.Add(new MarkerPair(1 + (6 * k - 1) * 64 + 8 * j, 1 + (5 * k - 1) * 56 + 7 * j));
-            int sHead = 2 + 47 * 64, tHead = 2 + 39 * 56, sEye = 2 + 9 * 16, tEye = 2 + 7 * 12;
-            for (int eye = 0; eye < 2; eye++)
-            {
-                markers.Pairs.Add(new MarkerPair(sHead + eye * sEye, tHead + eye * tEye));
-                markers.Pairs.Add(new MarkerPair(sHead + eye * sEye + sEye - 1, tHead + eye * tEye + tEye - 1));
-            }
+            var markers = Procedural.OtherTessellationMarkers();
             var markerPath = temp.File("markers.json");
             File.WriteAllText(markerPath, markers.ToJson());
             return (Path.Combine(input, "source_neutral.obj"), Path.Combine(input, "source_expressions"), targetPath, markerPath);
