@@ -114,6 +114,7 @@ namespace ExpressionBasis.Correspondence
 
             double edge = MeanEdgeLength(target, targetTriangles);
             var targetTree = new TriangleTree(target, targetTriangles);
+            var pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
             var deformed = (Vec3[])aligned.Clone();
             for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
             var x = new Vec3[unknowns];
@@ -140,7 +141,7 @@ namespace ExpressionBasis.Correspondence
                     for (int v = 0; v < n; v++)
                     {
                         if (column[v] < 0) continue;
-                        var hit = targetTree.Closest(deformed[v], normals[v], maxDistance);
+                        var hit = targetTree.Closest(deformed[v], normals[v], maxDistance, pieces.TargetTrianglePiece, pieces.TargetsForSourceVertex(v));
                         if (!hit.Found) continue;
                         closest[v] = hit.Point;
                         hasClosest[v] = true;

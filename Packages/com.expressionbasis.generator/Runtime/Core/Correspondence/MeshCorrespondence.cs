@@ -35,13 +35,14 @@ namespace ExpressionBasis.Correspondence
             double diagonal = Bounds.Diagonal(target);
             var sourceValid = ValidTriangles(deformation.Deformed, sourceTriangles);
             var targetValid = ValidTriangles(target, targetTriangles);
+            var pieces = new PieceMatching(source.Length, sourceTriangles, target.Length, targetTriangles, markers);
             var map = TriangleMapBuilder.Build(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, targetValid,
-                                               options.MaxDistance * diagonal, out int propagated);
+                                               options.MaxDistance * diagonal, pieces, out int propagated);
             var result = new MeshCorrespondence
             {
                 Alignment = deformation.Alignment,
                 Map = map,
-                Vertices = TriangleMapBuilder.Vertices(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles),
+                Vertices = TriangleMapBuilder.Vertices(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, pieces),
                 PropagatedTriangles = propagated,
                 Source = MeshFingerprint.Of(source.Length, sourceTriangles),
                 Target = MeshFingerprint.Of(target.Length, targetTriangles),

@@ -15,7 +15,7 @@ namespace ExpressionBasis.Correspondence
     {
         public static TriangleMap Build(Vec3[] deformedSource, int[] sourceTriangles, bool[] sourceValid,
                                         Vec3[] target, int[] targetTriangles, bool[] targetValid,
-                                        double maxDistance, out int propagated)
+                                        double maxDistance, PieceMatching pieces, out int propagated)
         {
             int ms = sourceTriangles.Length / 3, mt = targetTriangles.Length / 3;
             var sourceTree = new TriangleTree(deformedSource, sourceTriangles, sourceValid);
@@ -29,13 +29,15 @@ namespace ExpressionBasis.Correspondence
             for (int t = 0; t < mt; t++)
             {
                 if (!targetValid[t]) continue;
-                var hit = sourceTree.Closest(Centroid(target, targetTriangles, t), targetTree.Normal(t), maxDistance);
+                var hit = sourceTree.Closest(Centroid(target, targetTriangles, t), targetTree.Normal(t), maxDistance,
+                                             pieces?.SourceTrianglePiece, pieces?.SourcePiecesOfTarget[pieces.TargetTrianglePiece[t]]);
                 if (hit.Found) Add(hit.Triangle, t);
             }
             for (int s = 0; s < ms; s++)
             {
                 if (!sourceValid[s]) continue;
-                var hit = targetTree.Closest(Centroid(deformedSource, sourceTriangles, s), sourceTree.Normal(s), maxDistance);
+                var hit = targetTree.Closest(Centroid(deformedSource, sourceTriangles, s), sourceTree.Normal(s), maxDistance,
+                                             pieces?.TargetTrianglePiece, pieces?.TargetPiecesOfSource[pieces.SourceTrianglePiece[s]]);
                 if (hit.Found) Add(s, hit.Triangle);
             }
 
@@ -69,7 +71,7 @@ namespace ExpressionBasis.Correspondence
         /// <summary>Each target vertex as a barycentric point of the deformed source surface
         /// (normals within 90° where possible).</summary>
         public static VertexCorrespondence Vertices(Vec3[] deformedSource, int[] sourceTriangles, bool[] sourceValid,
-                                                    Vec3[] target, int[] targetTriangles)
+                                                    Vec3[] target, int[] targetTriangles, PieceMatching pieces)
         {
             var tree = new TriangleTree(deformedSource, sourceTriangles, sourceValid);
             var normals = MeshAdjacency.VertexNormals(target, targetTriangles);
@@ -79,7 +81,9 @@ namespace ExpressionBasis.Correspondence
             var weight = new List<double>(3 * n);
             for (int v = 0; v < n; v++)
             {
-                var hit = tree.Closest(target[v], normals[v]);
+                var allowed = pieces?.SourcesForTargetVertex(v);
+                var hit = tree.Closest(target[v], normals[v], double.PositiveInfinity, pieces?.SourceTrianglePiece, allowed);
+                if (!hit.Found) hit = tree.Closest(target[v], Vec3.Zero, double.PositiveInfinity, pieces?.SourceTrianglePiece, allowed);
                 if (!hit.Found) hit = tree.Closest(target[v], Vec3.Zero);
                 if (hit.Found)
                 {

@@ -99,7 +99,12 @@ namespace ExpressionBasis.Correspondence
         /// <paramref name="maxDistance"/>, among triangles whose normal makes an angle under 90°
         /// with <paramref name="normal"/> (pass a zero vector to accept any).
         /// </summary>
-        public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance = double.PositiveInfinity)
+        public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance = double.PositiveInfinity) =>
+            Closest(query, normal, maxDistance, null, null);
+
+        /// <summary>As above, among triangles whose piece (<paramref name="trianglePiece"/>) is
+        /// allowed (<paramref name="allowedPieces"/>; null allows every piece).</summary>
+        public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance, int[] trianglePiece, bool[] allowedPieces)
         {
             var best = new SurfacePoint { Triangle = -1, Distance = maxDistance };
             if (_nodes.Count == 0) return best;
@@ -117,6 +122,7 @@ namespace ExpressionBasis.Correspondence
                     {
                         int t = _order[i];
                         if (filter && !(Vec3.Dot(_normal[t], normal) > 0)) continue;
+                        if (allowedPieces != null && !allowedPieces[trianglePiece[t]]) continue;
                         var q = ClosestPointOnTriangle.Find(query, _p[_tri[3 * t]], _p[_tri[3 * t + 1]], _p[_tri[3 * t + 2]], out double u, out double v, out double w);
                         double d2 = (q - query).LengthSquared;
                         if (d2 < best2)

@@ -103,6 +103,57 @@ namespace ExpressionBasis.Tests.Correspondence
             }
         }
 
+        [Test]
+        public void OtherProportionsAndTessellationAgreeWithTheSameTopologyTransfer()
+        {
+            // Target: the sample's target head (other proportions) at another tessellation. No
+            // closed-form truth, so compare with the same-topology transfer onto the same head at
+            // the source's tessellation, read at each vertex's nearest point on that surface.
+            var sameTopologyTarget = SampleHead.Neutral(SampleHead.TargetProportions, "t48");
+            var reference = DeformationTransfer.Run(Procedural.SameTopology(Source, Shapes, sameTopologyTarget.Positions));
+            var p = SampleHead.TargetProportions.WithResolution(40, 56, 8, 12);
+            var target = SampleHead.Neutral(p, "t40");
+            var c = MeshCorrespondence.Compute(Source.Positions, Source.Triangles, target.Positions, target.Triangles,
+                                               Procedural.OtherTessellationMarkers(), "markers");
+            var result = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
+                TargetNeutral = target.Positions, TargetTriangles = target.Triangles,
+                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
+            });
+            // Read within the same piece: the eyeballs poke through the head's surface, and an eye
+            // vertex must not read the head's motion.
+            var tree = new TriangleTree(sameTopologyTarget.Positions, sameTopologyTarget.Triangles);
+            var referencePiece = MeshAdjacency.Pieces(sameTopologyTarget.VertexCount, sameTopologyTarget.Triangles, null, out int pieceCount);
+            var referenceTrianglePiece = Enumerable.Range(0, sameTopologyTarget.TriangleCount).Select(t => referencePiece[sameTopologyTarget.Triangles[3 * t]]).ToArray();
+            var targetPiece = MeshAdjacency.Pieces(target.VertexCount, target.Triangles, null, out _);
+            var hits = target.Positions.Select((v, i) =>
+            {
+                var allowed = new bool[pieceCount];
+                allowed[targetPiece[i]] = true; // both meshes list head, left eye, right eye in that order
+                return tree.Closest(v, Vec3.Zero, double.PositiveInfinity, referenceTrianglePiece, allowed);
+            }).ToArray();
+            var tri = sameTopologyTarget.Triangles;
+            for (int e = 0; e < Shapes.Count; e++)
+            {
+                var r = reference.Shapes[e];
+                var expected = target.Positions.Select((v, i) =>
+                {
+                    var h = hits[i];
+                    int a = tri[3 * h.Triangle], b = tri[3 * h.Triangle + 1], cc = tri[3 * h.Triangle + 2];
+                    var t = sameTopologyTarget.Positions;
+                    return v + h.U * (r[a] - t[a]) + h.V * (r[b] - t[b]) + h.W * (r[cc] - t[cc]);
+                }).ToArray();
+                double largest = expected.Zip(target.Positions, (a, b) => (a - b).Length).Max();
+                var d = result.Shapes[e].Zip(expected, (a, b) => (a - b).Length).ToList();
+                double mean = d.Average() / largest;
+                TestContext.WriteLine($"{SampleHead.ExpressionNames[e],-10} mean {100 * mean:F3}%  max {100 * d.Max() / largest:F2}% of the largest displacement (target vertex {d.IndexOf(d.Max())} of {target.VertexCount})");
+                // Same bound as the mean of the re-tessellation test above: both compare against a
+                // piecewise-linear reading of the same motion on another grid.
+                Assert.That(mean, Is.LessThan(0.01), SampleHead.ExpressionNames[e]);
+            }
+        }
+
         /// <summary>Prints, per expression, the mean and max deviation from the truth relative to
         /// the expression's largest displacement, and bounds them.</summary>
         static void ReportAndBound(TransferResult result, List<Vec3[]> truth, Vec3[] target, double meanBound, double maxBound)
