@@ -1,0 +1,86 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Json;
+using ExpressionBasis.Output;
+using NUnit.Framework;
+
+namespace ExpressionBasis.Tests.Output
+{
+    public class GltfWriterTests
+    {
+        [Test]
+        public void MorphTargetsHoldEachExpressionsDeltasAndNames()
+        {
+            var target = Procedural.SourceNeutral();
+            var shapes = Procedural.SourceShapes();
+            var names = Samples.SampleHead.ExpressionNames.ToList();
+            var text = GltfWriter.Write(target, shapes, names);
+            var gltf = (Dictionary<string, object>)JsonReader.Parse(text, out _);
+            var buffer = (Dictionary<string, object>)((List<object>)gltf["buffers"])[0];
+            var bytes = Convert.FromBase64String(((string)buffer["uri"]).Split(',')[1]);
+            Assert.That(bytes.Length, Is.EqualTo((int)(double)buffer["byteLength"]));
+            var accessors = ((List<object>)gltf["accessors"]).Cast<Dictionary<string, object>>().ToList();
+            var views = ((List<object>)gltf["bufferViews"]).Cast<Dictionary<string, object>>().ToList();
+            var mesh = (Dictionary<string, object>)((List<object>)gltf["meshes"])[0];
+            var primitive = (Dictionary<string, object>)((List<object>)mesh["primitives"])[0];
+            var targets = (List<object>)primitive["targets"];
+            Assert.That(targets.Count, Is.EqualTo(shapes.Count));
+            Assert.That(((List<object>)((Dictionary<string, object>)mesh["extras"])["targetNames"]).Cast<string>(), Is.EqualTo(names));
+            float[] Read(int accessor)
+            {
+                var view = views[(int)(double)accessors[accessor]["bufferView"]];
+                int offset = (int)(double)view["byteOffset"], length = (int)(double)view["byteLength"];
+                var f = new float[length / 4];
+                Buffer.BlockCopy(bytes, offset, f, 0, length);
+                return f;
+            }
+            var basis = Read(1);
+            Assert.That(basis.Length, Is.EqualTo(3 * target.VertexCount));
+            for (int e = 0; e < shapes.Count; e++)
+            {
+                int accessor = (int)(double)((Dictionary<string, object>)targets[e])["POSITION"];
+                var delta = Read(accessor);
+                var min = ((List<object>)accessors[accessor]["min"]).Select(o => (double)o).ToArray();
+                var max = ((List<object>)accessors[accessor]["max"]).Select(o => (double)o).ToArray();
+                for (int v = 0; v < target.VertexCount; v++)
+                    for (int c = 0; c < 3; c++)
+                    {
+                        double expected = shapes[e][v][c] - target.Positions[v][c];
+                        Assert.That(delta[3 * v + c], Is.EqualTo(expected).Within(1e-5 + 1e-6 * Math.Abs(expected)));
+                        Assert.That(delta[3 * v + c], Is.InRange(min[c], max[c]), "accessor bounds hold every value");
+                    }
+            }
+            var indexCount = (int)(double)accessors[0]["count"];
+            Assert.That(indexCount, Is.EqualTo(target.Triangles.Length));
+        }
+    }
+
+    public class ContactSheetTests
+    {
+        [Test]
+        public void WritesAValidPngOfTheRowsAndColumns()
+        {
+            var mesh = Procedural.SourceNeutral();
+            var row = new ContactSheet.Row { Triangles = mesh.Triangles };
+            row.Frames.Add(mesh.Positions);
+            row.Frames.AddRange(Procedural.SourceShapes().Take(2));
+            var png = ContactSheet.Render(new[] { row, row }, cell: 64);
+            Assert.That(png.Take(8), Is.EqualTo(new byte[] { 137, 80, 78, 71, 13, 10, 26, 10 }));
+            int width = (png[16] << 24) | (png[17] << 16) | (png[18] << 8) | png[19];
+            int height = (png[20] << 24) | (png[21] << 16) | (png[22] << 8) | png[23];
+            Assert.That((width, height), Is.EqualTo((3 * 64, 2 * 64)));
+            // IHDR's CRC (over type and data) must check out, or viewers refuse the file.
+            uint crc = 0xFFFFFFFF;
+            for (int i = 12; i < 12 + 4 + 13; i++)
+            {
+                crc ^= png[i];
+                for (int k = 0; k < 8; k++) crc = (crc & 1) != 0 ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
+            }
+            crc ^= 0xFFFFFFFF;
+            uint stored = (uint)((png[29] << 24) | (png[30] << 16) | (png[31] << 8) | png[32]);
+            Assert.That(stored, Is.EqualTo(crc));
+        }
+    }
+}
