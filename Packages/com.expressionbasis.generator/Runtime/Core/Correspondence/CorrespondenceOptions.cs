@@ -11,6 +11,9 @@ namespace ExpressionBasis.Correspondence
         /// <summary>Closest points and triangle matches farther than this fraction of the target's
         /// bounding-box diagonal are ignored (parts of one mesh that the other lacks).</summary>
         public double MaxDistance { get; set; } = 0.05;
+        /// <summary>Start from the similarity alignment of the markers (off: the meshes are
+        /// already in one frame and unit).</summary>
+        public bool Align { get; set; } = true;
     }
 
     /// <summary>The figures of one round, for progress and the report.</summary>

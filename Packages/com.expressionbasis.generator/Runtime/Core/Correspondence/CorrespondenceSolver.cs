@@ -38,8 +38,9 @@ namespace ExpressionBasis.Correspondence
             double sourceDiagonal = Bounds.Diagonal(source);
 
             // The similarity alignment from the markers: the meshes may differ in place, orientation and unit.
-            var align = SimilarityTransform.Fit(markers.Pairs.Select(p => source[p.Source]).ToList(),
-                                                markers.Pairs.Select(p => target[p.Target]).ToList());
+            var align = options.Align
+                ? SimilarityTransform.Fit(markers.Pairs.Select(p => source[p.Source]).ToList(), markers.Pairs.Select(p => target[p.Target]).ToList())
+                : SimilarityTransform.Identity;
             result.Alignment = align;
             var aligned = align.Apply(source);
 

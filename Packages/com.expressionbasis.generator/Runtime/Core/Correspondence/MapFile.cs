@@ -87,85 +87,121 @@ namespace ExpressionBasis.Correspondence
             string text;
             try { text = File.ReadAllText(path); }
             catch (IOException e) { throw new MarkerException(path, 0, "cannot be read: " + e.Message); }
+            catch (UnauthorizedAccessException e) { throw new MarkerException(path, 0, "cannot be read: " + e.Message); }
             object root;
             Dictionary<object, int> lines;
             try { root = JsonReader.Parse(text, out lines); }
             catch (JsonException e) { throw new MarkerException(path, e.Line, "not valid JSON: " + e.Message); }
-            try
+            var r = new Fields(path, lines);
+            var o = r.Object(root, "the file");
+            if (!(o.TryGetValue("format", out var f) && f as string == Format))
+                throw new MarkerException(path, r.LineOf(o), $"\"format\" must be \"{Format}\" (is this a marker file? use --markers for those)");
+            double version = r.Number(o, "version");
+            if (version != Version) throw new MarkerException(path, r.LineOf(o), $"map version {version.ToString(CultureInfo.InvariantCulture)} is not supported (this build reads version {Version})");
+            var s = r.Fingerprint(o, "source");
+            var t = r.Fingerprint(o, "target");
+            if (!s.Equals(source))
+                throw new MarkerException(path, 0, $"was made for a source of {s.Vertices} vertices and {s.Triangles} triangles (topology {s.HashHex}); this source has {source.Vertices} and {source.Triangles} ({source.HashHex})");
+            if (!t.Equals(target))
+                throw new MarkerException(path, 0, $"was made for a target of {t.Vertices} vertices and {t.Triangles} triangles (topology {t.HashHex}); this target has {target.Vertices} and {target.Triangles} ({target.HashHex})");
+            var a = r.Object(r.Field(o, "alignment"), "\"alignment\"");
+            var rot = r.Numbers(a, "rotation", 9);
+            var tr = r.Numbers(a, "translation", 3);
+            double scale = r.Number(a, "scale");
+            if (!(scale > 0)) throw new MarkerException(path, r.LineOf(a), "\"alignment.scale\" must be positive");
+            var alignment = new SimilarityTransform(scale, new Mat3(rot[0], rot[1], rot[2], rot[3], rot[4], rot[5], rot[6], rot[7], rot[8]), new Vec3(tr[0], tr[1], tr[2]));
+            var pairs = r.Object(r.Field(o, "pairs"), "\"pairs\"");
+            var ps = r.Indices(pairs, "source", source.Triangles);
+            var pt = r.Indices(pairs, "target", target.Triangles);
+            if (ps.Length != pt.Length) throw new MarkerException(path, r.LineOf(pairs), "\"pairs.source\" and \"pairs.target\" differ in length");
+            var vertices = r.Object(r.Field(o, "vertices"), "\"vertices\"");
+            var start = r.Indices(vertices, "start", int.MaxValue);
+            var sv = r.Indices(vertices, "source", source.Vertices);
+            var weight = r.Numbers(vertices, "weight", sv.Length);
+            if (start.Length != target.Vertices + 1 || start[0] != 0 || start[start.Length - 1] != sv.Length)
+                throw new MarkerException(path, r.LineOf(vertices), "\"vertices.start\" does not match the target's vertex count");
+            for (int v = 0; v < target.Vertices; v++)
             {
-                var o = (Dictionary<string, object>)root;
-                if (!(o.TryGetValue("format", out var f) && f as string == Format))
-                    throw new MarkerException(path, 1, $"\"format\" must be \"{Format}\" (is this a marker file? use --markers for those)");
-                if (!(o["version"] is double v) || v != Version)
-                    throw new MarkerException(path, 1, $"map version {o["version"]} is not supported (this build reads version {Version})");
-                var s = ReadFingerprint(o, "source");
-                var t = ReadFingerprint(o, "target");
-                if (!s.Equals(source))
-                    throw new MarkerException(path, 0, $"was made for a source of {s.Vertices} vertices and {s.Triangles} triangles (topology {s.HashHex}); this source has {source.Vertices} and {source.Triangles} ({source.HashHex})");
-                if (!t.Equals(target))
-                    throw new MarkerException(path, 0, $"was made for a target of {t.Vertices} vertices and {t.Triangles} triangles (topology {t.HashHex}); this target has {target.Vertices} and {target.Triangles} ({target.HashHex})");
-                var a = (Dictionary<string, object>)o["alignment"];
-                var r = Doubles(a["rotation"]);
-                var tr = Doubles(a["translation"]);
-                var alignment = new SimilarityTransform((double)a["scale"], new Mat3(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8]), new Vec3(tr[0], tr[1], tr[2]));
-                var pairs = (Dictionary<string, object>)o["pairs"];
-                var map = new TriangleMap(Ints(pairs["source"]), Ints(pairs["target"]), null, source.Triangles, target.Triangles);
-                var vertices = (Dictionary<string, object>)o["vertices"];
-                var start = Ints(vertices["start"]);
-                var sv = Ints(vertices["source"]);
-                var weight = Doubles(vertices["weight"]);
-                if (start.Length != target.Vertices + 1 || sv.Length != weight.Length || start[start.Length - 1] != sv.Length)
-                    throw new MarkerException(path, 0, "\"vertices\" does not match the target's vertex count");
-                foreach (int i in sv)
-                    if ((uint)i >= (uint)source.Vertices) throw new MarkerException(path, 0, $"\"vertices\" names source vertex {i}, out of range");
-                var flat = Doubles(o["deformedSource"]);
-                if (flat.Length != 3 * source.Vertices) throw new MarkerException(path, 0, "\"deformedSource\" does not match the source's vertex count");
-                var deformed = new Vec3[source.Vertices];
-                for (int i = 0; i < deformed.Length; i++) deformed[i] = new Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
-                var c = new MeshCorrespondence
+                if (start[v + 1] < start[v]) throw new MarkerException(path, r.LineOf(vertices), "\"vertices.start\" must not decrease");
+                double sum = 0;
+                for (int e = start[v]; e < start[v + 1]; e++)
                 {
-                    DeformedSource = deformed,
-                    Alignment = alignment,
-                    Map = map,
-                    Vertices = new VertexCorrespondence(start, sv, weight),
-                    Source = s,
-                    Target = t,
-                    PropagatedTriangles = o.TryGetValue("propagatedTriangles", out var pt) && pt is double p ? (int)p : 0,
-                };
-                return c;
+                    if (!(weight[e] >= -1e-9 && weight[e] <= 1 + 1e-9)) throw new MarkerException(path, r.LineOf(vertices), $"\"vertices.weight\" {weight[e].ToString(CultureInfo.InvariantCulture)} of target vertex {v} is not a barycentric weight in [0, 1]");
+                    sum += weight[e];
+                }
+                if (start[v + 1] > start[v] && Math.Abs(sum - 1) > 1e-6) throw new MarkerException(path, r.LineOf(vertices), $"the weights of target vertex {v} sum to {sum.ToString(CultureInfo.InvariantCulture)}, not 1");
             }
-            catch (Exception e) when (e is KeyNotFoundException || e is InvalidCastException || e is NullReferenceException || e is ArgumentException || e is IndexOutOfRangeException)
+            var flat = r.Numbers(o, "deformedSource", 3 * source.Vertices);
+            var deformed = new Vec3[source.Vertices];
+            for (int i = 0; i < deformed.Length; i++) deformed[i] = new Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+            return new MeshCorrespondence
             {
-                throw new MarkerException(path, 0, "is not a complete expression-basis map: " + e.Message);
-            }
+                Alignment = alignment,
+                Map = new TriangleMap(ps, pt, null, source.Triangles, target.Triangles),
+                Vertices = new VertexCorrespondence(start, sv, weight),
+                Source = s,
+                Target = t,
+                DeformedSource = deformed,
+                PropagatedTriangles = o.TryGetValue("propagatedTriangles", out var prop) && prop is double d ? (int)d : 0,
+            };
         }
 
-        static MeshFingerprint ReadFingerprint(Dictionary<string, object> o, string key)
+        /// <summary>Typed access to the parsed JSON, each failure naming the field and its line.</summary>
+        sealed class Fields
         {
-            var f = (Dictionary<string, object>)o[key];
-            return new MeshFingerprint((int)(double)f["vertices"], (int)(double)f["triangles"],
-                                       ulong.Parse((string)f["topologyHash"], NumberStyles.HexNumber, CultureInfo.InvariantCulture));
-        }
+            readonly string _path;
+            readonly Dictionary<object, int> _lines;
 
-        static double[] Doubles(object o)
-        {
-            var list = (List<object>)o;
-            var d = new double[list.Count];
-            for (int i = 0; i < d.Length; i++) d[i] = (double)list[i];
-            return d;
-        }
+            public Fields(string path, Dictionary<object, int> lines) { _path = path; _lines = lines; }
 
-        static int[] Ints(object o)
-        {
-            var list = (List<object>)o;
-            var d = new int[list.Count];
-            for (int i = 0; i < d.Length; i++)
+            public int LineOf(object o) => o != null && _lines.TryGetValue(o, out int l) ? l : 0;
+
+            public object Field(Dictionary<string, object> o, string key)
             {
-                double v = (double)list[i];
-                if (v != Math.Floor(v) || v < 0 || v > int.MaxValue) throw new ArgumentException($"{v} is not an index");
-                d[i] = (int)v;
+                if (!o.TryGetValue(key, out var v)) throw new MarkerException(_path, LineOf(o), $"\"{key}\" is missing: not a complete expression-basis map");
+                return v;
             }
-            return d;
+
+            public Dictionary<string, object> Object(object v, string what) =>
+                v as Dictionary<string, object> ?? throw new MarkerException(_path, LineOf(v), $"{what} must be a JSON object");
+
+            public double Number(Dictionary<string, object> o, string key) =>
+                Field(o, key) is double d && !double.IsNaN(d) ? d : throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be a number");
+
+            public double[] Numbers(Dictionary<string, object> o, string key, int count)
+            {
+                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be an array of numbers");
+                if (list.Count != count) throw new MarkerException(_path, LineOf(list), $"\"{key}\" has {list.Count} numbers; {count} were expected");
+                var d = new double[count];
+                for (int i = 0; i < count; i++)
+                    d[i] = list[i] is double x ? x : throw new MarkerException(_path, LineOf(list), $"\"{key}\"[{i}] is not a number");
+                return d;
+            }
+
+            public int[] Indices(Dictionary<string, object> o, string key, int limit)
+            {
+                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be an array of indices");
+                var d = new int[list.Count];
+                for (int i = 0; i < d.Length; i++)
+                {
+                    if (!(list[i] is double x) || x != Math.Floor(x) || x < 0 || x >= limit)
+                        throw new MarkerException(_path, LineOf(list), $"\"{key}\"[{i}] is {list[i] ?? "null"}: not an index below {limit}");
+                    d[i] = (int)x;
+                }
+                return d;
+            }
+
+            public MeshFingerprint Fingerprint(Dictionary<string, object> o, string key)
+            {
+                var f = Object(Field(o, key), $"\"{key}\"");
+                var hash = Field(f, "topologyHash") as string;
+                if (hash == null || !ulong.TryParse(hash, NumberStyles.HexNumber, CultureInfo.InvariantCulture, out ulong h))
+                    throw new MarkerException(_path, LineOf(f), $"\"{key}.topologyHash\" must be a hexadecimal string");
+                double vertices = Number(f, "vertices"), triangles = Number(f, "triangles");
+                if (vertices < 0 || triangles < 0 || vertices > int.MaxValue || triangles > int.MaxValue)
+                    throw new MarkerException(_path, LineOf(f), $"\"{key}\" has impossible counts");
+                return new MeshFingerprint((int)vertices, (int)triangles, h);
+            }
         }
     }
 }

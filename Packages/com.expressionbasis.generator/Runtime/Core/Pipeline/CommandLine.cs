@@ -46,14 +46,15 @@ Exit codes: 0 success, 2 usage error, 3 bad input, 1 anything else.";
 
         public const string CorrespondUsage =
 @"usage: expression-basis correspond --source-neutral S.obj --target-neutral T.obj --markers M.json --out map.json
-                                  [--report R.json] [--quiet]
+                                  [--no-align] [--report R.json] [--quiet]
 
 Computes the correspondence between two meshes of different topology from markers (pairs of
 source and target vertex indices, 0-based in the order of the `v` lines):
 {""format"": ""expression-basis-markers"", ""version"": 1, ""pairs"": [{""source"": 123, ""target"": 456}, ...]}
 It deforms the source onto the target (smoothness, identity and closest-point terms, markers
 held) and saves the triangle map M for `generate --map map.json`. Each round's energy and the
-fit's distance to the target go to stderr and to the report.";
+fit's distance to the target go to stderr and to the report. The meshes may differ in place,
+orientation and unit: the markers' similarity alignment comes first (--no-align: they do not).";
 
         public const string MainUsage =
 @"usage: expression-basis <command> [options]
@@ -173,11 +174,12 @@ commands:
         static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err)
         {
             string source = null, target = null, markers = null, outPath = null, report = null;
-            bool quiet = false;
+            bool quiet = false, align = true;
             for (int i = 0; i < args.Count; i++)
             {
                 switch (args[i])
                 {
+                    case "--no-align": align = false; break;
                     case "--source-neutral": source = Value(args, ref i); break;
                     case "--target-neutral": target = Value(args, ref i); break;
                     case "--markers": markers = Value(args, ref i); break;
@@ -191,15 +193,16 @@ commands:
                 throw new UsageException("correspond needs --source-neutral, --target-neutral, --markers and --out");
             foreach (var f in new[] { source, target, markers })
             {
+                if (Directory.Exists(f)) throw new UsageException($"{f} is a folder, not a file");
                 if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
-                if (AtomicFile.SamePath(f, outPath) || (report != null && AtomicFile.SamePath(f, report)))
-                    throw new UsageException($"output would overwrite the input {f}");
             }
+            OutputGuard.Check(null, report != null ? new[] { outPath, report } : new[] { outPath }, new[] { source, target, markers },
+                              message => new UsageException(message));
             var log = quiet ? TextWriter.Null : err;
             var clock = System.Diagnostics.Stopwatch.StartNew();
             var s = ObjMesh.Read(source, keepLayout: false);
             var t = ObjMesh.Read(target, keepLayout: false);
-            var c = GenerateJob.ComputeCorrespondence(new GenerateOptions { MarkersPath = markers }, s, t, log, default);
+            var c = GenerateJob.ComputeCorrespondence(new GenerateOptions { MarkersPath = markers, Align = align }, s, t, log, default);
             AtomicFile.WriteAllText(outPath, Correspondence.MapFile.ToJson(c));
             if (report != null)
             {

@@ -36,7 +36,7 @@ namespace ExpressionBasis.Pipeline
             var markers = MarkerSet.Read(o.MarkersPath);
             log.WriteLine($"correspondence from {markers.Pairs.Count} markers: deforming the source onto the target");
             return MeshCorrespondence.Compute(source.Positions, source.Triangles, target.Positions, target.Triangles, markers, o.MarkersPath,
-                new CorrespondenceOptions(), round => log.WriteLine(
+                new CorrespondenceOptions { Align = o.Align }, round => log.WriteLine(
                     FormattableString.Invariant($"  round w_C={round.ClosestPointWeight,-6} energy {round.Energy:G4} (smooth {round.Smoothness:G3}, identity {round.Identity:G3}, closest {round.ClosestPoint:G3}); distance to target mean {round.MeanDistance:E2}, max {round.MaxDistance:E2} × diagonal; {round.Seconds:F2} s")),
                 cancel);
         }
@@ -63,10 +63,10 @@ namespace ExpressionBasis.Pipeline
             inputs.AddRange(shapePaths);
             if (o.MarkersPath != null) inputs.Add(o.MarkersPath);
             if (o.MapPath != null) inputs.Add(o.MapPath);
-            foreach (var output in outputs.Concat(new[] { o.ReportPath, o.GltfPath, o.PreviewPath }).Where(p => p != null))
-                foreach (var inputPath in inputs)
-                    if (AtomicFile.SamePath(output, inputPath))
-                        throw new UsageException($"output {output} would overwrite the input {inputPath}; choose another --out");
+            if (File.Exists(o.OutputFolder)) throw new UsageException($"--out {o.OutputFolder} is a file; it must be a folder (created if missing)");
+            Directory.CreateDirectory(o.OutputFolder);
+            OutputGuard.Check(o.OutputFolder, outputs.Concat(new[] { o.ReportPath, o.GltfPath, o.PreviewPath }.Where(p => p != null)), inputs,
+                              message => new UsageException(message));
             ShapeNames = names;
 
             // Read meshes (both cores: files parse independently).
@@ -138,7 +138,6 @@ namespace ExpressionBasis.Pipeline
                     if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");
 
             // Write: each output whole (temporary file, then rename).
-            Directory.CreateDirectory(o.OutputFolder);
             Log.WriteLine($"writing {outputs.Count} OBJ files to {o.OutputFolder}");
             Parallel.For(0, outputs.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
                 AtomicFile.Write(outputs[i], w => MeshToString.Write(w, target, Result.Shapes[i])));
@@ -219,7 +218,11 @@ namespace ExpressionBasis.Pipeline
             if (o.TargetNeutral == null) throw new UsageException("--target-neutral is required");
             if (o.OutputFolder == null) throw new UsageException("--out is required");
             foreach (var f in new[] { o.SourceNeutral, o.TargetNeutral, o.MarkersPath, o.MapPath })
-                if (f != null && !File.Exists(f)) throw new UsageException($"{f}: no such file");
+            {
+                if (f == null) continue;
+                if (Directory.Exists(f)) throw new UsageException($"{f} is a folder, not a file");
+                if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
+            }
             if (!(o.PinTolerance >= 0 && o.PinTolerance < 1)) throw new UsageException("--pin-tolerance must be in [0, 1)");
         }
     }

@@ -50,7 +50,7 @@ namespace ExpressionBasis.Pipeline
             foreach (var f in Directory.GetFiles(root, "*", recursive ? SearchOption.AllDirectories : SearchOption.TopDirectoryOnly))
             {
                 var relative = f.Substring(root.Length).Replace('\\', '/').TrimStart('/');
-                if (regex.IsMatch(relative)) list.Add(f);
+                if (regex.IsMatch(relative) && f.EndsWith(".obj", StringComparison.OrdinalIgnoreCase)) list.Add(f);
             }
             list.Sort(StringComparer.Ordinal);
             return list;

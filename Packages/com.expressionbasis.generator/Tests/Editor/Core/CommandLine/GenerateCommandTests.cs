@@ -165,6 +165,84 @@ namespace ExpressionBasis.Tests.CommandLineTests
         }
 
         [Test]
+        public void AnInputReachedThroughALinkedFolderIsNotOverwritten()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var shapes = Path.Combine(input, "source_expressions");
+                var link = temp.File("link");
+                try { Directory.CreateSymbolicLink(link, shapes); }
+                catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is PlatformNotSupportedException)
+                {
+                    Assert.Ignore("this file system cannot make a symbolic link: " + e.Message);
+                }
+                var before = File.ReadAllText(Path.Combine(shapes, "anger.obj"));
+                var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", shapes, "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", link);
+                Assert.That(code, Is.EqualTo(ExitCode.Usage), error);
+                Assert.That(error, Does.Contain("through a link"));
+                Assert.That(File.ReadAllText(Path.Combine(shapes, "anger.obj")), Is.EqualTo(before));
+                Assert.That(Directory.GetFiles(shapes, ".expression-basis-probe*"), Is.Empty, "the probe is removed");
+            }
+        }
+
+        [Test]
+        public void UnwritableOutputsAreRefusedBeforeAnyWork()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                string[] Args(params string[] extra) => new[] { "generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", Path.Combine(input, "source_expressions"), "--target-neutral", Path.Combine(input, "target_neutral.obj") }
+                    .Concat(extra).ToArray();
+                var aFile = temp.File("a-file");
+                File.WriteAllText(aFile, "x");
+                var r1 = Run(Args("--out", aFile));
+                Assert.That(r1.code, Is.EqualTo(ExitCode.Usage));
+                Assert.That(r1.error, Does.Contain("--out").And.Contain("is a file"));
+
+                var outDir = temp.File("out");
+                Directory.CreateDirectory(Path.Combine(outDir, "anger.obj"));
+                var r2 = Run(Args("--out", outDir));
+                Assert.That(r2.code, Is.EqualTo(ExitCode.Usage));
+                Assert.That(r2.error, Does.Contain("anger.obj").And.Contain("is a folder"));
+                Assert.That(Directory.GetFiles(outDir), Is.Empty, "nothing written before the refusal");
+
+                var r3 = Run(Args("--out", temp.File("out2"), "--report", temp.File("out2")));
+                Assert.That(r3.code, Is.EqualTo(ExitCode.Usage));
+            }
+        }
+
+        [Test]
+        public void AFolderGivenAsTheNeutralIsAUsageErrorThatSaysSo()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var (code, _, error) = Run("generate", "--source-neutral", input, "--source-shapes", Path.Combine(input, "source_expressions"),
+                    "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", temp.File("out"));
+                Assert.That(code, Is.EqualTo(ExitCode.Usage));
+                Assert.That(error, Does.Contain("is a folder, not a file"));
+            }
+        }
+
+        [Test]
+        public void AGlobTakesOnlyObjFiles()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                var shapes = Path.Combine(input, "source_expressions");
+                File.WriteAllText(Path.Combine(shapes, "materials.mtl"), "newmtl skin\n");
+                var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                    "--source-shapes", Path.Combine(shapes, "*"), "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", temp.File("out"), "--quiet");
+                Assert.That(code, Is.EqualTo(0), error);
+                Assert.That(Directory.GetFiles(temp.File("out")).Length, Is.EqualTo(6));
+            }
+        }
+
+        [Test]
         public void ReportGivesPerShapeFiguresAndPhaseTimes()
         {
             using (var temp = new TempFolder())

@@ -72,6 +72,32 @@ namespace ExpressionBasis.Tests.Correspondence
         }
 
         [Test]
+        public void AMalformedMapNamesTheFieldAndItsLine()
+        {
+            using (var temp = new TempFolder())
+            {
+                var (source, shapes, target, markers) = Inputs(temp);
+                var map = temp.File("map.json");
+                Assert.That(Run("correspond", "--source-neutral", source, "--target-neutral", target, "--markers", markers, "--out", map, "--quiet"), Is.EqualTo(0));
+                var text = File.ReadAllText(map);
+                foreach (var (broken, fragment) in new[]
+                {
+                    (text.Replace("\"scale\":", "\"scale\": \"big\", \"was\":"), "\"scale\" must be a number"),
+                    (text.Replace("\"weight\": [", "\"weight\": [7, "), "\"weight\""),
+                    (text.Replace("\"deformedSource\"", "\"deformedSourceX\""), "\"deformedSource\" is missing"),
+                })
+                {
+                    File.WriteAllText(map, broken);
+                    var err = new StringWriter();
+                    int code = Pipeline.CommandLine.Run(new[] { "generate", "--source-neutral", source, "--source-shapes", shapes,
+                        "--target-neutral", target, "--map", map, "--out", temp.File("x") }, TextWriter.Null, err);
+                    Assert.That(code, Is.EqualTo(ExitCode.BadInput), err.ToString());
+                    Assert.That(err.ToString(), Does.Contain("map.json:").And.Contain(fragment));
+                }
+            }
+        }
+
+        [Test]
         public void BadMarkersExitWith3()
         {
             using (var temp = new TempFolder())
