@@ -132,6 +132,9 @@ namespace ExpressionBasis.Pipeline
                 }
             }, Cancel);
             Timings.AddRange(Result.Timings);
+            var (degrees, axis) = Result.Alignment.AxisAngle();
+            Log.WriteLine(FormattableString.Invariant(
+                $"  alignment: scale {Result.Alignment.Scale:G6}, rotation {degrees:F2}° about ({axis.X:F3}, {axis.Y:F3}, {axis.Z:F3}), translation ({Result.Alignment.Translation.X:G4}, {Result.Alignment.Translation.Y:G4}, {Result.Alignment.Translation.Z:G4}); {Result.PinnedCount} vertices pinned, {Result.AnchorCount} anchors, {Result.FreeVertexCount} solved"));
             clock.Restart();
             foreach (var shape in Result.Shapes)
                 foreach (var p in shape)

@@ -17,11 +17,13 @@ namespace ExpressionBasis.Solve
     {
         readonly SparseCholesky _cholesky;
         public int Size { get; }
-        public int FactorNonZeros => _cholesky.NonZerosCount;
+        public int FactorNonZeros => _cholesky?.NonZerosCount ?? 0;
 
+        /// <summary>Factors <paramref name="upper"/>; null (no unknowns) gives an empty system.</summary>
         public FactoredSystem(CompressedColumnStorage<double> upper)
         {
-            Size = upper.ColumnCount;
+            Size = upper?.ColumnCount ?? 0;
+            if (Size == 0) return;
             try
             {
                 _cholesky = SparseCholesky.Create(upper, ColumnOrdering.MinimumDegreeAtPlusA);

@@ -16,7 +16,8 @@ namespace ExpressionBasis.Solve
         /// <summary>Column of each target vertex among the unknowns, −1 where it is fixed.</summary>
         public int[] Column { get; }
         public int FreeCount { get; }
-        /// <summary>Upper triangle of (Gᵀ G)_ff, column-compressed, as CSparse's Cholesky takes it.</summary>
+        /// <summary>Upper triangle of (Gᵀ G)_ff, column-compressed, as CSparse's Cholesky takes it;
+        /// null when no vertex is free.</summary>
         public CompressedColumnStorage<double> Matrix { get; }
 
         public NormalEquations(TargetGradientOperator op, TriangleMap map, bool[] usedPair, FixedVertices fixedVertices)
@@ -48,7 +49,8 @@ namespace ExpressionBasis.Solve
                     }
                 }
             }
-            Matrix = CompressedColumnStorage<double>.OfIndexed(coo, false);
+            // Every vertex fixed (no expression moves anything): nothing to solve.
+            Matrix = free > 0 ? CompressedColumnStorage<double>.OfIndexed(coo, false) : null;
         }
 
         /// <summary>

@@ -72,6 +72,17 @@ namespace ExpressionBasis.Tests.Transfer
         }
 
         [Test]
+        public void ExpressionsThatMoveNothingGiveTheTargetNeutral()
+        {
+            // Every vertex is pinned: there is nothing to solve, and that must not be an error.
+            var source = Procedural.SourceNeutral();
+            var target = Samples.SampleHead.Neutral(Samples.SampleHead.TargetProportions, "t").Positions;
+            var result = DeformationTransfer.Run(Procedural.SameTopology(source, new[] { source.Positions.ToArray() }, target));
+            Assert.That(result.FreeVertexCount, Is.EqualTo(0));
+            Assert.That(result.Shapes[0], Is.EqualTo(target));
+        }
+
+        [Test]
         public void ExpressionWithZeroAreaTrianglesStaysFinite()
         {
             var (grid, faces) = Procedural.Grid(5, Vec3.Zero, 1);
