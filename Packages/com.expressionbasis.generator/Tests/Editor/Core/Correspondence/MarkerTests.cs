@@ -125,6 +125,26 @@ namespace ExpressionBasis.Tests.Correspondence
         }
 
         [Test]
+        public void MutatedMarkerFilesReadOrFailWithTheFileName()
+        {
+            var valid = Good().ToJson();
+            var random = new System.Random(99);
+            const string alphabet = "{}[]\",:0123456789.-e ntrufalse\\\n";
+            for (int iteration = 0; iteration < 3000; iteration++)
+            {
+                var sb = new System.Text.StringBuilder(valid);
+                for (int e = 0; e < 1 + random.Next(3); e++)
+                {
+                    int at = random.Next(sb.Length);
+                    if (random.Next(2) == 0) sb[at] = alphabet[random.Next(alphabet.Length)];
+                    else sb.Remove(at, 1);
+                }
+                try { MarkerSet.Parse(sb.ToString(), "m.json"); }
+                catch (MarkerException e) { Assert.That(e.Message, Does.StartWith("m.json")); }
+            }
+        }
+
+        [Test]
         public void ReadNamesTheFile()
         {
             using (var temp = new TempFolder())
