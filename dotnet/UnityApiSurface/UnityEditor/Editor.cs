@@ -119,6 +119,8 @@ namespace UnityEditor
         public PreviewRenderUtility() { }
         public Camera camera => null;
         public Light[] lights => new Light[0];
+        public float cameraFieldOfView { get; set; } = 15f;
+        public Color ambientColor { get; set; }
         public void BeginPreview(Rect r, GUIStyle previewBackground) => throw new NotSupportedException("previews need the editor");
         public void DrawMesh(Mesh mesh, Matrix4x4 matrix, Material mat, int subMeshIndex) { }
         public void Render(bool allowScriptableRenderPipeline = false, bool updatefov = true) { }

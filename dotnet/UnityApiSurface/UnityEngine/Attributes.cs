@@ -32,4 +32,8 @@ namespace UnityEngine
     {
         public RequireComponent(Type requiredComponent) { }
     }
+
+    /// <summary>Turns off the reorderable list the inspector draws for a list or array (2020.2+).</summary>
+    [AttributeUsage(AttributeTargets.Field, Inherited = true, AllowMultiple = false)]
+    public sealed class NonReorderableAttribute : PropertyAttribute { }
 }

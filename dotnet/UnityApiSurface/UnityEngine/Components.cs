@@ -58,7 +58,21 @@ namespace UnityEngine
 
     public class Renderer : Component
     {
-        public Material sharedMaterial { get; set; }
+        Material[] _materials = new Material[0];
+
+        /// <summary>The first of <see cref="sharedMaterials"/> (the engine's sharedMaterial).</summary>
+        public Material sharedMaterial
+        {
+            get => _materials.Length > 0 ? _materials[0] : null;
+            set => _materials = new[] { value };
+        }
+
+        /// <summary>One material per submesh (Renderer.sharedMaterials; the getter returns a copy, as the engine does).</summary>
+        public Material[] sharedMaterials
+        {
+            get => (Material[])_materials.Clone();
+            set => _materials = value == null ? new Material[0] : (Material[])value.Clone();
+        }
     }
 
     /// <summary>Stores weights per blend shape index; out-of-range indices are ignored, as the engine does (with a log).</summary>

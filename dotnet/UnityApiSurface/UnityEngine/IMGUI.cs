@@ -28,6 +28,9 @@ namespace UnityEngine
     public class GUIStyle
     {
         public GUIStyle() { }
+
+        static GUIStyle s_None;
+        public static GUIStyle none => s_None ?? (s_None = new GUIStyle());
     }
 
     public static class GUILayout

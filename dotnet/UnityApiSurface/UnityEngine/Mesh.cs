@@ -16,6 +16,7 @@ namespace UnityEngine
         Vector3[] _vertices = new Vector3[0];
         Vector3[] _normals = new Vector3[0];
         Vector2[] _uv = new Vector2[0];
+        Matrix4x4[] _bindposes = new Matrix4x4[0];
         readonly List<int[]> _submeshes = new List<int[]> { new int[0] };
         readonly List<Shape> _shapes = new List<Shape>();
 
@@ -25,6 +26,7 @@ namespace UnityEngine
             public readonly List<float> Weights = new List<float>();
             public readonly List<Vector3[]> Vertices = new List<Vector3[]>();
             public readonly List<Vector3[]> Normals = new List<Vector3[]>();
+            public readonly List<Vector3[]> Tangents = new List<Vector3[]>();
         }
 
         public Mesh() { }
@@ -49,6 +51,13 @@ namespace UnityEngine
         {
             get => (Vector2[])_uv.Clone();
             set => _uv = CheckLength(value, "uv");
+        }
+
+        /// <summary>Skinning bind poses (one per bone); kept so that tests can see a copy keeps them.</summary>
+        public Matrix4x4[] bindposes
+        {
+            get => (Matrix4x4[])_bindposes.Clone();
+            set => _bindposes = value == null ? new Matrix4x4[0] : (Matrix4x4[])value.Clone();
         }
 
         public int[] triangles
@@ -127,6 +136,7 @@ namespace UnityEngine
             var s = ShapeAt(shapeIndex);
             if (deltaVertices != null) Array.Copy(s.Vertices[frameIndex], deltaVertices, _vertices.Length);
             if (deltaNormals != null) Array.Copy(s.Normals[frameIndex] ?? new Vector3[_vertices.Length], deltaNormals, _vertices.Length);
+            if (deltaTangents != null) Array.Copy(s.Tangents[frameIndex] ?? new Vector3[_vertices.Length], deltaTangents, _vertices.Length);
         }
 
         public void AddBlendShapeFrame(string shapeName, float frameWeight, Vector3[] deltaVertices, Vector3[] deltaNormals, Vector3[] deltaTangents)
@@ -142,6 +152,30 @@ namespace UnityEngine
             s.Weights.Add(frameWeight);
             s.Vertices.Add((Vector3[])deltaVertices.Clone());
             s.Normals.Add((Vector3[])deltaNormals?.Clone());
+            s.Tangents.Add((Vector3[])deltaTangents?.Clone());
+        }
+
+        // Object.Instantiate of a mesh: every array, submesh and blend shape frame, copied.
+        internal override Object CloneForInstantiate()
+        {
+            var c = new Mesh
+            {
+                name = name, hideFlags = hideFlags, indexFormat = indexFormat,
+                _vertices = (Vector3[])_vertices.Clone(), _normals = (Vector3[])_normals.Clone(),
+                _uv = (Vector2[])_uv.Clone(), _bindposes = (Matrix4x4[])_bindposes.Clone(),
+            };
+            c._submeshes.Clear();
+            foreach (var t in _submeshes) c._submeshes.Add((int[])t.Clone());
+            foreach (var sh in _shapes)
+            {
+                var d = new Shape { Name = sh.Name };
+                d.Weights.AddRange(sh.Weights);
+                foreach (var v in sh.Vertices) d.Vertices.Add((Vector3[])v.Clone());
+                foreach (var n in sh.Normals) d.Normals.Add((Vector3[])n?.Clone());
+                foreach (var t in sh.Tangents) d.Tangents.Add((Vector3[])t?.Clone());
+                c._shapes.Add(d);
+            }
+            return c;
         }
 
         Shape ShapeAt(int i)

@@ -16,6 +16,19 @@ namespace UnityEngine
             if (obj != null) obj.destroyed = true;
         }
 
+        /// <summary>A copy of <paramref name="original"/>, named "(Clone)" as the engine names it.
+        /// Meshes copy every array, submesh and blend shape frame.</summary>
+        public static T Instantiate<T>(T original) where T : Object
+        {
+            if (original == null) throw new ArgumentException("The Object you want to instantiate is null.");
+            var copy = (T)original.CloneForInstantiate();
+            copy.name = original.name + "(Clone)";
+            copy.destroyed = false;
+            return copy;
+        }
+
+        internal virtual Object CloneForInstantiate() => (Object)MemberwiseClone();
+
         public override string ToString() => name ?? GetType().Name;
     }
 

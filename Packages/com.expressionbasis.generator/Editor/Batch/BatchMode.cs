@@ -11,7 +11,10 @@ namespace ExpressionBasis.Unity.EditorTools
     ///   -executeMethod ExpressionBasis.Unity.EditorTools.BatchMode.Generate
     ///   --source-neutral S.obj --source-shapes DIR --target-neutral T.obj --out DIR ...
     /// Same options, messages and exit codes as the expression-basis command line, because both
-    /// go through the core's CommandLine.
+    /// go through the core's CommandLine. With --unity-output Assets/DIR (and optionally --prefab,
+    /// --overwrite) it makes the window's outputs instead: the Mesh asset with one blendshape per
+    /// expression and the prefab, through the same TransferRunner and OutputWriter
+    /// (<see cref="BatchUnityOutput"/>).
     /// </summary>
     public static class BatchMode
     {
@@ -23,9 +26,10 @@ namespace ExpressionBasis.Unity.EditorTools
             var errors = new StringWriter();
             if (args == null)
             {
-                errors.WriteLine("error: no generate options after -executeMethod\n\n" + CommandLine.GenerateUsage);
+                errors.WriteLine("error: no generate options after -executeMethod\n\n" + CommandLine.GenerateUsage + "\n\n" + BatchUnityOutput.Usage);
                 code = ExitCode.Usage;
             }
+            else if (BatchUnityOutput.Requested(args)) code = BatchUnityOutput.Run(args, output, errors);
             else code = CommandLine.Run(args, output, errors);
             // Unity's log is where batch-mode output is read; stdout may not be captured.
             if (output.ToString().Length > 0) Debug.Log(output.ToString());

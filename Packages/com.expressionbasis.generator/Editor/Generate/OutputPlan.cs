@@ -14,6 +14,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public string PrefabPath;
         /// <summary>One per expression when OBJs are written, else empty.</summary>
         public List<string> ObjPaths = new List<string>();
+        /// <summary>Blendshapes of a Unity mesh target that the expressions would replace in its
+        /// copy (same names); the target mesh itself is never changed.</summary>
+        public List<string> ReplacedShapes = new List<string>();
 
         public static OutputPlan For(GenerateSettings s, IReadOnlyList<string> shapeNames)
         {
@@ -22,8 +25,10 @@ namespace ExpressionBasis.Unity.EditorTools
             var plan = new OutputPlan
             {
                 MeshAssetPath = $"{folder}/{stem}_ExpressionBasis.asset",
-                PrefabPath = s.CreatePrefab ? $"{folder}/{stem}_ExpressionBasis.prefab" : null,
+                PrefabPath = s.CreatePrefab && !s.AssignToTarget ? $"{folder}/{stem}_ExpressionBasis.prefab" : null,
             };
+            var wanted = new HashSet<string>(shapeNames);
+            foreach (var n in s.TargetShapeNames) if (wanted.Contains(n)) plan.ReplacedShapes.Add(n);
             if (s.WriteObjs)
                 foreach (var n in shapeNames) plan.ObjPaths.Add($"{folder}/{stem}_{SafeName(n)}.obj");
             return plan;
@@ -42,6 +47,19 @@ namespace ExpressionBasis.Unity.EditorTools
             var c = new List<string>();
             foreach (var p in AllPaths()) if (exists(p)) c.Add(p);
             return c;
+        }
+
+        /// <summary>What a confirmation must list before Generate replaces anything: existing
+        /// paths (per <paramref name="exists"/>) and the target's blendshapes of the same names.
+        /// Null when nothing would be replaced.</summary>
+        public string ReplaceMessage(Func<string, bool> exists)
+        {
+            var lines = new List<string>();
+            var c = Conflicts(exists);
+            if (c.Count > 0) lines.Add("Generate would replace:\n" + string.Join("\n", c));
+            if (ReplacedShapes.Count > 0)
+                lines.Add("The target mesh already has blendshapes of these names; its copy gets the new ones instead (its other blendshapes are kept):\n" + string.Join("\n", ReplacedShapes));
+            return lines.Count == 0 ? null : string.Join("\n\n", lines);
         }
 
         /// <summary>A file-name-safe form: path separators and reserved characters become '_'.</summary>

@@ -7,9 +7,17 @@ namespace ExpressionBasis.Unity.EditorTools
     /// <summary>Turns a finished transfer into assets and scene objects (main thread only).</summary>
     public static class OutputWriter
     {
-        /// <summary>The target mesh with one blendshape per expression.</summary>
-        public static Mesh BuildMesh(TransferOutcome o, IReadOnlyList<string> names, string meshName)
+        public const string UndoName = "Generate Expression Basis";
+
+        /// <summary>The target mesh with one blendshape per expression. For an OBJ target it is
+        /// built from the file; for a Unity mesh target (<paramref name="unityTarget"/>, the mesh
+        /// that was welded for the request) it is a copy of that mesh with everything kept
+        /// (skinning, tangents, UVs, colours, its own blendshapes) and the expressions added;
+        /// shapes of the same names are replaced (the window asked first).</summary>
+        public static Mesh BuildMesh(TransferOutcome o, IReadOnlyList<string> names, string meshName, Mesh unityTarget = null)
         {
+            if (unityTarget != null)
+                return UnityMeshBuilder.CopyWithBlendShapes(unityTarget, meshName, o.TargetLayout, o.TargetPositions, o.TargetTriangles, o.Result.Shapes, names);
             var mesh = UnityMeshBuilder.CreateMesh(o.TargetLayout, meshName);
             UnityMeshBuilder.AddBlendShapes(mesh, o.TargetLayout, o.TargetPositions, o.TargetTriangles, o.Result.Shapes, names);
             return mesh;
@@ -24,33 +32,67 @@ namespace ExpressionBasis.Unity.EditorTools
             return mesh;
         }
 
-        /// <summary>Saves the mesh, then the prefab and the scene object the settings ask for.
-        /// The caller has already confirmed replacing existing paths.</summary>
-        public static void Save(Mesh mesh, GenerateSettings s, OutputPlan plan)
+        /// <summary>Saves the mesh, then gives it to the target's own SkinnedMeshRenderer
+        /// (<see cref="GenerateSettings.AssignToTarget"/>, undoable) or makes the prefab and the
+        /// scene object the settings ask for. The caller has already confirmed replacing existing
+        /// paths and blendshapes. Returns the scene object that now shows the mesh, if any.</summary>
+        /// <param name="targetRenderer">The target's SkinnedMeshRenderer, when it has one.</param>
+        /// <param name="targetMaterials">The target renderer's materials (one per submesh), reused
+        /// by a new scene object; null for an OBJ target (Unity's default material).</param>
+        public static GameObject Save(Mesh mesh, GenerateSettings s, OutputPlan plan, SkinnedMeshRenderer targetRenderer = null, Material[] targetMaterials = null)
         {
             EnsureFolder(s.OutputFolder);
             // CreateAsset replaces an asset already at the path; the window asked first.
             AssetDatabase.CreateAsset(mesh, plan.MeshAssetPath);
             foreach (var obj in plan.ObjPaths) AssetDatabase.ImportAsset(obj);
-            if (s.CreatePrefab || s.AddToScene)
+            GameObject shown = null;
+            if (s.AssignToTarget && targetRenderer != null)
+                shown = AssignToRenderer(targetRenderer, mesh).gameObject;
+            else if (s.CreatePrefab || s.AddToScene)
             {
-                var go = CreateCharacter(mesh, s.TargetName);
+                var go = CreateCharacter(mesh, s.TargetName, targetMaterials);
                 if (s.CreatePrefab) PrefabUtility.SaveAsPrefabAsset(go, plan.PrefabPath);
-                if (s.AddToScene) Undo.RegisterCreatedObjectUndo(go, "Generate Expression Basis");
+                if (s.AddToScene) { Undo.RegisterCreatedObjectUndo(go, UndoName); shown = go; }
                 else Object.DestroyImmediate(go);
             }
             AssetDatabase.SaveAssets();
+            return shown;
         }
 
-        static GameObject CreateCharacter(Mesh mesh, string name)
+        /// <summary>Puts <paramref name="mesh"/> on the artist's own renderer, keeping its bones,
+        /// root bone and materials, and adds (or refreshes) its <see cref="ExpressionBasisPlayer"/>;
+        /// one Undo step restores the old mesh.</summary>
+        public static ExpressionBasisPlayer AssignToRenderer(SkinnedMeshRenderer renderer, Mesh mesh)
+        {
+            Undo.RecordObject(renderer, UndoName);
+            renderer.sharedMesh = mesh;
+            EditorUtility.SetDirty(renderer);
+            var player = renderer.GetComponent<ExpressionBasisPlayer>();
+            if (player == null)
+            {
+                player = renderer.gameObject.AddComponent<ExpressionBasisPlayer>();
+                Undo.RegisterCreatedObjectUndo(player, UndoName);
+            }
+            else Undo.RecordObject(player, UndoName);
+            player.Refresh();
+            EditorUtility.SetDirty(player);
+            return player;
+        }
+
+        /// <summary>A new object with a SkinnedMeshRenderer showing <paramref name="mesh"/> (one
+        /// material per submesh: <paramref name="materials"/> where it has one for that submesh,
+        /// else Unity's default material) and an <see cref="ExpressionBasisPlayer"/>.</summary>
+        public static GameObject CreateCharacter(Mesh mesh, string name, Material[] materials = null)
         {
             var go = new GameObject((string.IsNullOrEmpty(name) ? "Target" : name) + " (Expression Basis)");
             var smr = go.AddComponent<SkinnedMeshRenderer>();
             smr.sharedMesh = mesh;
-            smr.sharedMaterial = AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+            smr.sharedMaterials = MaterialSlots.For(mesh.subMeshCount, materials, DefaultMaterial());
             go.AddComponent<ExpressionBasisPlayer>().Refresh();
             return go;
         }
+
+        public static Material DefaultMaterial() => AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
 
         /// <summary>Creates Assets/a/b/... one level at a time, as AssetDatabase requires.</summary>
         public static void EnsureFolder(string folder)

@@ -45,7 +45,8 @@ namespace ExpressionBasis.Unity.EditorTools
             view.Object = new GameObject(label) { hideFlags = HideFlags.DontSave };
             view.Object.transform.position = view.Offset;
             view.Object.AddComponent<MeshFilter>().sharedMesh = mesh;
-            view.Object.AddComponent<MeshRenderer>().sharedMaterial = AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+            // One material per submesh (an OBJ has one submesh per usemtl), else only the first draws.
+            view.Object.AddComponent<MeshRenderer>().sharedMaterials = MaterialSlots.For(mesh.subMeshCount, null, OutputWriter.DefaultMaterial());
             return view;
         }
 

@@ -34,8 +34,12 @@ namespace ExpressionBasis.Unity.EditorTools
         {
             markers = (CorrespondenceMarkers)EditorGUILayout.ObjectField("Markers", markers, typeof(CorrespondenceMarkers), false);
             if (markers == null) { EditorGUILayout.HelpBox("Create one with Assets → Create → Expression Basis → Correspondence Markers.", MessageType.Info); return; }
-            markers.SourceMesh = EditorGUILayout.ObjectField("Source mesh", markers.SourceMesh, typeof(Object), false);
-            markers.TargetMesh = EditorGUILayout.ObjectField("Target mesh", markers.TargetMesh, typeof(Object), true);
+            var sourceMesh = EditorGUILayout.ObjectField("Source mesh", markers.SourceMesh, typeof(Object), false);
+            var targetMesh = EditorGUILayout.ObjectField("Target mesh", markers.TargetMesh, typeof(Object), true);
+            // Only a real change is recorded: OnGUI runs on every event, and an Undo step (or a
+            // dirty asset) per repaint would be noise.
+            if (MarkerEdits.SetMeshes(markers, sourceMesh, targetMesh, m => Undo.RecordObject(m, "Set Marker Meshes")))
+                EditorUtility.SetDirty(markers);
             EditorGUILayout.BeginHorizontal();
             if (GUILayout.Button(_source == null ? "Show meshes in Scene view" : "Hide meshes")) { if (_source == null) ShowMeshes(); else HideMeshes(); }
             if (GUILayout.Button("Import JSON…")) Import();

@@ -7,15 +7,20 @@ namespace ExpressionBasis.Unity.EditorTools
     /// <summary>
     /// The window's preview pane: source and target side by side, each showing the current
     /// weights (one expression or a mix), scaled to the same size, lit by the utility's two
-    /// lights, with orbit (drag) and zoom (wheel).
+    /// lights and a grey ambient, with orbit (drag) and zoom (wheel). The framing (centre and
+    /// scale of each mesh) is fitted once, from the neutral, so that an expression moves the face
+    /// within a still frame instead of re-centring it on every slider change. The camera's field
+    /// of view is the one the orbit distance was computed for (PreviewRenderUtility starts at 15°).
     /// </summary>
     public sealed class ExpressionPreview
     {
-        const float FieldOfView = 30f;
+        public const float FieldOfView = 30f;
+        static readonly Color Ambient = new Color(0.25f, 0.25f, 0.25f);
         PreviewRenderUtility _utility;
         readonly OrbitCamera _orbit = new OrbitCamera();
         Mesh _source, _target, _sourceShown, _targetShown;
         Material _material;
+        PreviewFraming _sourceFrame, _targetFrame;
 
         public void SetMeshes(Mesh source, Mesh target)
         {
@@ -24,6 +29,9 @@ namespace ExpressionBasis.Unity.EditorTools
             _target = target;
             _sourceShown = CopyOf(source);
             _targetShown = CopyOf(target);
+            bool sideBySide = source != null;
+            _sourceFrame = sideBySide ? PreviewFraming.Fit(source.vertices, -1.1f) : null;
+            _targetFrame = PreviewFraming.Fit(target.vertices, sideBySide ? 1.1f : 0f);
             _orbit.Frame(Vector3.zero, 2.2f, FieldOfView); // two unit spheres side by side
         }
 
@@ -38,29 +46,29 @@ namespace ExpressionBasis.Unity.EditorTools
             {
                 _utility = new PreviewRenderUtility();
                 _material = AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+                _utility.cameraFieldOfView = FieldOfView;
+                _utility.ambientColor = Ambient;
             }
             if (_sourceShown != null) _sourceShown.SetVertices(BlendShapeMixer.Mix(_source, weights));
             _targetShown.SetVertices(BlendShapeMixer.Mix(_target, weights));
             if (_sourceShown != null) _sourceShown.RecalculateNormals();
             _targetShown.RecalculateNormals();
 
-            _utility.BeginPreview(rect, new GUIStyle());
+            _utility.BeginPreview(rect, GUIStyle.none);
             var cam = _utility.camera;
             cam.transform.position = _orbit.Position;
             cam.transform.rotation = _orbit.Rotation;
             cam.nearClipPlane = 0.01f;
             cam.farClipPlane = 100f;
-            if (_sourceShown != null) DrawNormalized(_sourceShown, -1.1f);
-            DrawNormalized(_targetShown, _sourceShown != null ? 1.1f : 0f);
+            if (_sourceShown != null) DrawFramed(_sourceShown, _sourceFrame);
+            DrawFramed(_targetShown, _targetFrame);
             _utility.Render();
             _utility.EndAndDrawPreview(rect);
         }
 
-        void DrawNormalized(Mesh mesh, float x)
+        void DrawFramed(Mesh mesh, PreviewFraming frame)
         {
-            MeshBounds.Sphere(mesh.vertices, out var center, out float radius);
-            float s = 1f / radius;
-            var matrix = Matrix4x4.TRS(new Vector3(x, 0f, 0f) - s * center, Quaternion.identity, new Vector3(s, s, s));
+            var matrix = Matrix4x4.TRS(frame.Translation, Quaternion.identity, new Vector3(frame.Scale, frame.Scale, frame.Scale));
             for (int i = 0; i < mesh.subMeshCount; i++) _utility.DrawMesh(mesh, matrix, _material, i);
         }
 

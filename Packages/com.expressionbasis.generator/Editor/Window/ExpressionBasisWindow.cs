@@ -23,6 +23,7 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] bool writeObjs;
         [SerializeField] bool createPrefab = true;
         [SerializeField] bool addToScene = true;
+        [SerializeField] bool assignToTarget = true;
         [SerializeField] string outputFolder = "Assets/ExpressionBasis";
 
         readonly List<string> _errors = new List<string>();
@@ -31,6 +32,9 @@ namespace ExpressionBasis.Unity.EditorTools
         readonly List<float> _previewWeights = new List<float>();
         List<string> _resultNames = new List<string>();
         TransferRunner _runner;
+        Mesh _targetMesh;
+        SkinnedMeshRenderer _targetRenderer;
+        Material[] _targetMaterials;
         GenerateSettings _running;
         OutputPlan _plan;
         Vector2 _scroll;
@@ -56,8 +60,13 @@ namespace ExpressionBasis.Unity.EditorTools
             pin = EditorGUILayout.Toggle("Pin still vertices", pin);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
+            bool skinned = TargetResolver.SkinnedRendererOf(targetNeutral) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(targetNeutral));
+            if (skinned)
+                assignToTarget = EditorGUILayout.Toggle("Assign to the target's SkinnedMeshRenderer", assignToTarget);
+            EditorGUI.BeginDisabledGroup(skinned && assignToTarget);
             createPrefab = EditorGUILayout.Toggle("Create prefab", createPrefab);
             addToScene = EditorGUILayout.Toggle("Add to scene", addToScene);
+            EditorGUI.EndDisabledGroup();
 
             var settings = Settings();
             var problems = GenerateSettingsValidation.Problems(settings);
@@ -125,12 +134,22 @@ namespace ExpressionBasis.Unity.EditorTools
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
                 AddToScene = addToScene,
+                TargetIsSkinned = targetMesh != null && TargetResolver.SkinnedRendererOf(targetNeutral) != null,
+                TargetShapeNames = ShapeNamesOf(targetMesh),
                 SourceVertexCount = _counts.Count(sourcePath),
                 TargetVertexCount = targetMesh != null ? _counts.Count(targetMesh) : _counts.Count(s_TargetOrNull(targetPath)),
             };
+            s.AssignToTarget = s.TargetIsSkinned && assignToTarget;
             if (markers != null && s.SourceVertexCount >= 0 && s.TargetVertexCount >= 0)
                 s.MarkerProblems = markers.Validate(s.SourceVertexCount, s.TargetVertexCount);
             return s;
+        }
+
+        static List<string> ShapeNamesOf(Mesh mesh)
+        {
+            var names = new List<string>();
+            if (mesh != null) for (int i = 0; i < mesh.blendShapeCount; i++) names.Add(mesh.GetBlendShapeName(i));
+            return names;
         }
 
         static string MarkersName(CorrespondenceMarkers m)
@@ -146,10 +165,13 @@ namespace ExpressionBasis.Unity.EditorTools
             _errors.Clear();
             var names = shapes.Select(e => e.Name).ToList();
             var plan = OutputPlan.For(s, names);
-            var conflicts = plan.Conflicts(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null || File.Exists(p));
-            if (conflicts.Count > 0 && !EditorUtility.DisplayDialog("Replace existing assets?",
-                    "Generate would replace:\n" + string.Join("\n", conflicts), "Replace", "Cancel"))
+            string replace = plan.ReplaceMessage(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null || File.Exists(p));
+            if (replace != null && !EditorUtility.DisplayDialog("Replace existing assets?", replace, "Replace", "Cancel"))
                 return;
+            // The Unity objects the results go to, held for the main thread after the solve.
+            _targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(targetNeutral) : null;
+            _targetRenderer = s.AssignToTarget ? TargetResolver.SkinnedRendererOf(targetNeutral) : null;
+            _targetMaterials = _targetMesh != null ? TargetResolver.MaterialsOf(targetNeutral) : null;
             var request = new TransferRequest
             {
                 SourceNeutralFile = Path.GetFullPath(s.SourceNeutralPath),
@@ -157,7 +179,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 ShapeNames = names,
                 TargetObjFile = s.TargetObjPath != null ? Path.GetFullPath(s.TargetObjPath) : null,
                 // Unity meshes may only be read on the main thread: weld here, solve there.
-                TargetMesh = s.TargetObjPath == null ? MeshWelder.Weld(TargetResolver.MeshOf(targetNeutral)) : null,
+                TargetMesh = _targetMesh != null ? MeshWelder.Weld(_targetMesh) : null,
                 TargetName = s.TargetName,
                 // A copy: the asset may change (or Undo) while the worker thread runs.
                 Markers = markers != null ? markers.ToMarkerSet() : null,
@@ -188,8 +210,8 @@ namespace ExpressionBasis.Unity.EditorTools
             try
             {
                 var outcome = runner.Task.Result;
-                var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis");
-                OutputWriter.Save(mesh, _running, _plan);
+                var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
+                OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
                 _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);
                 _previewWeights.Clear();
                 _previewWeights.AddRange(_resultNames.Select(_ => 0f));

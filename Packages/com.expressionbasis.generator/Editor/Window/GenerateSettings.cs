@@ -22,6 +22,15 @@ namespace ExpressionBasis.Unity.EditorTools
         public bool WriteObjs;
         public bool CreatePrefab = true;
         public bool AddToScene = true;
+        /// <summary>The target is a SkinnedMeshRenderer (or an object with one): its mesh can be
+        /// replaced by the result on the renderer itself, keeping its bones.</summary>
+        public bool TargetIsSkinned;
+        /// <summary>Give the result to the target's own SkinnedMeshRenderer (undoable) instead of
+        /// creating a new, unrigged object; then no prefab or scene object is made.</summary>
+        public bool AssignToTarget;
+        /// <summary>Blendshape names the Unity mesh target already has (its copy keeps them;
+        /// those named like an expression are replaced, after a confirmation).</summary>
+        public List<string> TargetShapeNames = new List<string>();
 
         /// <summary>Vertex counts, when the meshes could be read (−1 unknown).</summary>
         public int SourceVertexCount = -1;
@@ -47,6 +56,8 @@ namespace ExpressionBasis.Unity.EditorTools
             // before the solve (the correspondence checks the rest: degenerate, too few, unmarked pieces).
             if (s.SourceVertexCount >= 0 && s.TargetVertexCount >= 0 && s.SourceVertexCount != s.TargetVertexCount && s.HasMarkers)
                 foreach (var m in s.MarkerProblems) p.Add("Correspondence markers: " + m);
+            if (s.AssignToTarget && !s.TargetIsSkinned)
+                p.Add("Assign to the target's renderer needs a SkinnedMeshRenderer (or an object with one) as the target neutral.");
             if (!IsUnderAssets(s.OutputFolder))
                 p.Add("The output folder must be inside the project's Assets folder (for example Assets/ExpressionBasis).");
             return p;

@@ -22,5 +22,32 @@ namespace ExpressionBasis.Unity.EditorTools
                 default: return null;
             }
         }
+
+        /// <summary>The SkinnedMeshRenderer behind <paramref name="target"/> (the renderer, or a
+        /// GameObject with one), or null: the renderer the result can be assigned to.</summary>
+        public static SkinnedMeshRenderer SkinnedRendererOf(Object target)
+        {
+            switch (target)
+            {
+                case SkinnedMeshRenderer r: return r;
+                case GameObject g: return g.GetComponent<SkinnedMeshRenderer>();
+                default: return null;
+            }
+        }
+
+        /// <summary>The materials of the renderer behind <paramref name="target"/>, or null.</summary>
+        public static Material[] MaterialsOf(Object target)
+        {
+            switch (target)
+            {
+                case Renderer r: return r.sharedMaterials;
+                case MeshFilter f: return MaterialsOf(f.gameObject);
+                case GameObject g:
+                    Renderer smr = g.GetComponent<SkinnedMeshRenderer>();
+                    var renderer = smr != null ? smr : g.GetComponent<MeshRenderer>();
+                    return renderer != null ? renderer.sharedMaterials : null;
+                default: return null;
+            }
+        }
     }
 }

@@ -6,8 +6,12 @@ namespace ExpressionBasis.Unity
 {
     /// <summary>
     /// Splits an OBJ mesh into Unity vertices: one per distinct (position, UV, normal) corner, so
-    /// positions are duplicated only along UV and normal seams. Faces are fanned exactly as the
-    /// core fans them, so triangle t here is the core's triangle t.
+    /// positions are duplicated only along UV and normal seams. Each face is fanned exactly as
+    /// the core fans it (corners a, k, k+1, here with the winding reversed), but faces are grouped
+    /// into one submesh per material in order of first use, so the submeshes' triangles taken in
+    /// order are the core's triangles only when the file uses one material (or its faces are
+    /// already sorted by material). Nothing relies on that order: blendshape deltas go through
+    /// <see cref="UnityMeshLayout.VertexToPosition"/>, and the math uses the core's own triangles.
     /// </summary>
     public static class ObjToUnityLayout
     {

@@ -40,18 +40,41 @@ namespace ExpressionBasis.Unity
         /// <summary>
         /// Adds one single-frame blendshape (weight 100) per expression. <paramref name="neutral"/>,
         /// <paramref name="shapes"/> and <paramref name="triangles"/> are in the core's space, over
-        /// the positions that <paramref name="layout"/>'s map points to.
+        /// the positions that <paramref name="layout"/>'s map points to. Shapes the mesh already
+        /// has under one of <paramref name="names"/> are replaced; its other shapes are kept
+        /// (<see cref="BlendShapeMerge"/>).
         /// </summary>
         public static void AddBlendShapes(Mesh mesh, UnityMeshLayout layout, Vec3[] neutral, int[] triangles,
                                           IReadOnlyList<Vec3[]> shapes, IReadOnlyList<string> names)
         {
+            if (mesh.vertexCount != layout.VertexCount)
+                throw new System.InvalidOperationException($"{mesh.name}: has {mesh.vertexCount} vertices but the transfer was computed for {layout.VertexCount}; was the mesh changed while Generate ran?");
             var neutralNormals = PositionNormals.Compute(neutral, triangles);
+            var dv = new Vector3[shapes.Count][];
+            var dn = new Vector3[shapes.Count][];
             for (int i = 0; i < shapes.Count; i++)
             {
-                var dv = BlendShapeDeltas.Positions(layout.VertexToPosition, neutral, shapes[i]);
-                var dn = BlendShapeDeltas.Normals(layout.VertexToPosition, neutralNormals, shapes[i], triangles);
-                mesh.AddBlendShapeFrame(names[i], FullWeight, dv, dn, null);
+                dv[i] = BlendShapeDeltas.Positions(layout.VertexToPosition, neutral, shapes[i]);
+                dn[i] = BlendShapeDeltas.Normals(layout.VertexToPosition, neutralNormals, shapes[i], triangles);
             }
+            BlendShapeMerge.Apply(mesh, names, dv, dn, FullWeight);
+        }
+
+        /// <summary>
+        /// For a Unity mesh target: a copy of <paramref name="target"/> (Object.Instantiate, so
+        /// bone weights, bind poses, tangents, every UV channel, colours, submeshes and its own
+        /// blendshapes are all kept) with the expressions added as blendshapes. The target itself
+        /// is not changed. <paramref name="layout"/> must be the target's welding
+        /// (<see cref="MeshWelder.Weld(Mesh)"/>), whose vertices are the target's in order.
+        /// </summary>
+        public static Mesh CopyWithBlendShapes(Mesh target, string name, UnityMeshLayout layout, Vec3[] neutral, int[] triangles,
+                                               IReadOnlyList<Vec3[]> shapes, IReadOnlyList<string> names)
+        {
+            var mesh = Object.Instantiate(target);
+            mesh.name = name;
+            mesh.hideFlags = HideFlags.None; // saved as a new asset, whatever the original's flags
+            AddBlendShapes(mesh, layout, neutral, triangles, shapes, names);
+            return mesh;
         }
 
         /// <summary>The frame weight at which a blendshape reaches the transferred expression.</summary>

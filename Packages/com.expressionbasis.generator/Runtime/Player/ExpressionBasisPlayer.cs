@@ -8,12 +8,17 @@ namespace ExpressionBasis.Unity
     /// blendshape, applied with SetBlendShapeWeight. Runs in edit mode too ([ExecuteAlways]) so
     /// sliders preview without entering play mode; several non-zero weights mix expressions
     /// linearly, as deformation transfer's basis intends.
+    /// Each row drives the blendshape of its name (looked up by <see cref="BlendShapeWeightMap"/>),
+    /// never the one at its position, so a list that was reordered or edited in the inspector
+    /// still drives the right shapes. The list is [NonReorderable]; a row whose name matches no
+    /// blendshape, a duplicate, or a missing blendshape makes the list be rebuilt from the mesh
+    /// (weights kept by name), so renamed or deleted rows come back.
     /// </summary>
     [ExecuteAlways]
     [RequireComponent(typeof(SkinnedMeshRenderer))]
     public sealed class ExpressionBasisPlayer : MonoBehaviour
     {
-        [SerializeField] List<ExpressionWeight> expressions = new List<ExpressionWeight>();
+        [SerializeField, NonReorderable] List<ExpressionWeight> expressions = new List<ExpressionWeight>();
 
         SkinnedMeshRenderer _renderer;
         Mesh _mappedMesh;
@@ -47,18 +52,18 @@ namespace ExpressionBasis.Unity
         public bool SetWeight(string expression, float weight)
         {
             EnsureMap();
-            int i = _map.IndexOf(expression);
-            if (i < 0 || i >= expressions.Count) return false;
-            expressions[i].Weight = weight;
-            _renderer.SetBlendShapeWeight(i, expressions[i].Weight);
+            var e = EntryOf(_map.IndexOf(expression));
+            if (e == null) return false;
+            e.Weight = weight;
+            _renderer.SetBlendShapeWeight(_map.IndexOf(e.Name), e.Weight);
             return true;
         }
 
         public float GetWeight(string expression)
         {
             EnsureMap();
-            int i = _map.IndexOf(expression);
-            return i >= 0 && i < expressions.Count ? expressions[i].Weight : 0f;
+            var e = EntryOf(_map.IndexOf(expression));
+            return e != null ? e.Weight : 0f;
         }
 
         /// <summary>Shows a whole expression: the named weights, every other one at 0. Returns
@@ -70,9 +75,9 @@ namespace ExpressionBasis.Unity
             var unknown = new List<string>();
             foreach (var kv in weights)
             {
-                int i = _map.IndexOf(kv.Key);
-                if (i < 0 || i >= expressions.Count) unknown.Add(kv.Key);
-                else expressions[i].Weight = kv.Value;
+                var e = EntryOf(_map.IndexOf(kv.Key));
+                if (e == null) unknown.Add(kv.Key);
+                else e.Weight = kv.Value;
             }
             Apply();
             return unknown;
@@ -86,18 +91,43 @@ namespace ExpressionBasis.Unity
             Apply();
         }
 
+        /// <summary>The row that drives blendshape <paramref name="index"/>, or null.</summary>
+        ExpressionWeight EntryOf(int index)
+        {
+            if (index < 0) return null;
+            foreach (var e in expressions)
+                if (e != null && _map.IndexOf(e.Name) == index) return e;
+            return null;
+        }
+
         void EnsureMap()
         {
-            if (_renderer == null || _map == null || _renderer.sharedMesh != _mappedMesh) Refresh();
+            if (_renderer == null || _map == null || _renderer.sharedMesh != _mappedMesh || !ListMatchesMesh()) Refresh();
+        }
+
+        /// <summary>True when every blendshape has exactly one row, by name.</summary>
+        bool ListMatchesMesh()
+        {
+            if (expressions.Count != _map.Names.Count) return false;
+            var seen = new bool[_map.Names.Count];
+            foreach (var e in expressions)
+            {
+                int i = e == null ? -1 : _map.IndexOf(e.Name);
+                if (i < 0 || seen[i]) return false;
+                seen[i] = true;
+            }
+            return true;
         }
 
         void Apply()
         {
             if (_renderer == null) return;
-            if (_renderer.sharedMesh != _mappedMesh) { Refresh(); return; }
-            for (int i = 0; i < expressions.Count; i++)
-                if (_renderer.GetBlendShapeWeight(i) != expressions[i].Weight)
-                    _renderer.SetBlendShapeWeight(i, expressions[i].Weight);
+            if (_renderer.sharedMesh != _mappedMesh || _map == null || !ListMatchesMesh()) { Refresh(); return; }
+            foreach (var e in expressions)
+            {
+                int i = _map.IndexOf(e.Name);
+                if (_renderer.GetBlendShapeWeight(i) != e.Weight) _renderer.SetBlendShapeWeight(i, e.Weight);
+            }
         }
     }
 }

@@ -23,7 +23,9 @@ namespace ExpressionBasis.Unity.Tests
         public void WeldingUndoesTheHandednessConversion()
         {
             // Welded positions and triangles are back in the OBJ's frame, so the math sees
-            // the same mesh whether the target came as an OBJ file or as a Unity mesh.
+            // the same mesh whether the target came as an OBJ file or as a Unity mesh. (The cube has one
+            // material, so its single submesh keeps the core's triangle order; with several
+            // usemtl groups the submeshes reorder the triangles.)
             var obj = TestMeshes.Cube(true, false);
             var welded = MeshWelder.Weld(UnityMeshBuilder.FromObj(obj, out _));
             for (int t = 0; t < welded.Triangles.Length; t++)

@@ -1,0 +1,25 @@
+using System;
+
+namespace ExpressionBasis.Unity.EditorTools
+{
+    /// <summary>Changes to a <see cref="CorrespondenceMarkers"/> asset from the marker window,
+    /// apart from the GUI so the rule "record Undo and set dirty only on a real change" is tested.</summary>
+    public static class MarkerEdits
+    {
+        /// <summary>Sets the asset's source and target meshes. <paramref name="record"/> (Undo.RecordObject)
+        /// is called once, before the change, and only when a value differs; returns whether
+        /// anything changed (then the caller sets the asset dirty).</summary>
+        public static bool SetMeshes(CorrespondenceMarkers markers, UnityEngine.Object source, UnityEngine.Object target,
+                                     Action<CorrespondenceMarkers> record)
+        {
+            // Unity's != (a destroyed object equals null), as the engine compares objects.
+            bool sourceChanged = markers.SourceMesh != source;
+            bool targetChanged = markers.TargetMesh != target;
+            if (!sourceChanged && !targetChanged) return false;
+            record(markers);
+            if (sourceChanged) markers.SourceMesh = source;
+            if (targetChanged) markers.TargetMesh = target;
+            return true;
+        }
+    }
+}
