@@ -74,10 +74,11 @@ namespace ExpressionBasis.Pipeline
             var shapes = new Vec3[shapePaths.Count][]; // positions only: the neutral's faces serve every shape
             ObjMesh sourceNeutral = null, target = null;
             int read = 0;
-            Parallel.Invoke(new ParallelOptions { CancellationToken = Cancel },
+            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = o.Threads > 0 ? o.Threads : -1 };
+            Parallel.Invoke(parallel,
                 () => sourceNeutral = ObjMesh.Read(o.SourceNeutral, keepLayout: false),
                 () => target = ObjMesh.Read(o.TargetNeutral, keepLayout: true),
-                () => Parallel.For(0, shapePaths.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
+                () => Parallel.For(0, shapePaths.Count, parallel, i =>
                 {
                     shapes[i] = ObjMesh.Read(shapePaths[i], keepLayout: false).Positions;
                     int r = Interlocked.Increment(ref read);
@@ -142,7 +143,7 @@ namespace ExpressionBasis.Pipeline
 
             // Write: each output whole (temporary file, then rename).
             Log.WriteLine($"writing {outputs.Count} OBJ files to {o.OutputFolder}");
-            Parallel.For(0, outputs.Count, new ParallelOptions { CancellationToken = Cancel }, i =>
+            Parallel.For(0, outputs.Count, parallel, i =>
                 AtomicFile.Write(outputs[i], w => MeshToString.Write(w, target, Result.Shapes[i])));
             WrittenFiles.AddRange(outputs);
             if (o.PreviewPath != null)

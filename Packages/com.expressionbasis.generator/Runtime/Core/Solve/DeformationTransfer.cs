@@ -105,7 +105,8 @@ namespace ExpressionBasis.Solve
             var fixedPositions = new Vec3[shapeCount][];
             var columns = new double[3 * shapeCount][];
             int done = 0;
-            Parallel.For(0, shapeCount, new ParallelOptions { CancellationToken = cancel }, e =>
+            var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.Threads > 0 ? options.Threads : -1 };
+            Parallel.For(0, shapeCount, parallel, e =>
             {
                 var shape = shapes[e];
                 var x = (Vec3[])target.Clone();
@@ -134,7 +135,7 @@ namespace ExpressionBasis.Solve
             // Assemble the outputs and measure them.
             result.Shapes = new Vec3[shapeCount][];
             result.Statistics = new ShapeStatistics[shapeCount];
-            Parallel.For(0, shapeCount, e =>
+            Parallel.For(0, shapeCount, parallel, e =>
             {
                 var x = fixedPositions[e];
                 for (int v = 0; v < nT; v++)

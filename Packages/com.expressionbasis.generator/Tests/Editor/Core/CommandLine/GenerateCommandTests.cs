@@ -228,6 +228,22 @@ namespace ExpressionBasis.Tests.CommandLineTests
         }
 
         [Test]
+        public void OneCoreAndAllCoresWriteTheSameBytes()
+        {
+            // Each right-hand side is solved alone from the shared factor, so the result does not
+            // depend on how the columns are spread over the cores.
+            using (var temp = new TempFolder())
+            {
+                var input = WriteSample(temp);
+                foreach (var threads in new[] { "1", "0" })
+                    Assert.That(Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"), "--source-shapes", Path.Combine(input, "source_expressions"),
+                        "--target-neutral", Path.Combine(input, "target_neutral.obj"), "--out", temp.File("out" + threads), "--threads", threads, "--quiet").code, Is.EqualTo(0));
+                foreach (var name in Samples.SampleHead.ExpressionNames)
+                    Assert.That(File.ReadAllBytes(temp.File($"out1/{name}.obj")), Is.EqualTo(File.ReadAllBytes(temp.File($"out0/{name}.obj"))), name);
+            }
+        }
+
+        [Test]
         public void AGlobTakesOnlyObjFiles()
         {
             using (var temp = new TempFolder())
