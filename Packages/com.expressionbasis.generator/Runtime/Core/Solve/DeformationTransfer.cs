@@ -40,6 +40,9 @@ namespace ExpressionBasis.Solve
             bool sameTopology = input.Map == null;
             var map = input.Map ?? TriangleMap.Identity(input.TargetTriangles.Length / 3);
             var vertices = input.Vertices ?? VertexCorrespondence.Identity(nT);
+            for (int e = 0; e < shapes.Count; e++)
+                if (shapes[e].Length != source.Length)
+                    throw new ArgumentException($"expression {e} has {shapes[e].Length} vertices; the source neutral has {source.Length}");
             if (sameTopology && (source.Length != nT || input.SourceTriangles.Length != input.TargetTriangles.Length))
                 throw new ArgumentException($"same-topology transfer needs equal meshes: the source has {source.Length} vertices and {input.SourceTriangles.Length / 3} triangles, the target {nT} and {input.TargetTriangles.Length / 3}");
             double targetDiagonal = Bounds.Diagonal(target);
@@ -69,19 +72,7 @@ namespace ExpressionBasis.Solve
             }
 
             // Which target vertices are held: still ones (pinning) and one anchor per piece.
-            var sourceMoved = MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal);
-            bool[] still = null;
-            if (options.Pin)
-            {
-                still = new bool[nT];
-                for (int v = 0; v < nT; v++)
-                {
-                    bool s = vertices.Start[v + 1] > vertices.Start[v];
-                    for (int e = vertices.Start[v]; e < vertices.Start[v + 1] && s; e++)
-                        if (vertices.Weight[e] > 0 && sourceMoved[vertices.SourceVertex[e]]) s = false;
-                    still[v] = s;
-                }
-            }
+            var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal)) : null;
             var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
             var localDeformation = LocalDeformations(fixedVertices.Moving, input.TargetTriangles, alignedSource,
                                                      input.DeformedSource ?? target, input.SourceTriangles, map, usedPair);
@@ -109,13 +100,7 @@ namespace ExpressionBasis.Solve
             Parallel.For(0, shapeCount, parallel, e =>
             {
                 var shape = shapes[e];
-                var x = (Vec3[])target.Clone();
-                for (int i = 0; i < fixedVertices.Moving.Length; i++)
-                {
-                    int v = fixedVertices.Moving[i];
-                    var d = align.ApplyToVector(vertices.Sample(v, s => shape[s] - source[s]));
-                    x[v] = target[v] + localDeformation[i] * d;
-                }
+                var x = FixedPositions(target, source, shape, fixedVertices, localDeformation, vertices, align);
                 fixedPositions[e] = x;
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
@@ -148,6 +133,36 @@ namespace ExpressionBasis.Solve
             });
             Phase("measure");
             return result;
+        }
+
+        /// <summary>Target vertices every source vertex of whose sample is still: they are pinned.</summary>
+        static bool[] StillVertices(VertexCorrespondence vertices, bool[] sourceMoved)
+        {
+            var still = new bool[vertices.TargetVertexCount];
+            for (int v = 0; v < still.Length; v++)
+            {
+                bool s = vertices.Start[v + 1] > vertices.Start[v];
+                for (int e = vertices.Start[v]; e < vertices.Start[v + 1] && s; e++)
+                    if (vertices.Weight[e] > 0 && sourceMoved[vertices.SourceVertex[e]]) s = false;
+                still[v] = s;
+            }
+            return still;
+        }
+
+        /// <summary>One expression's positions of the fixed vertices (every other entry is the
+        /// target neutral and is overwritten by the solve): pinned ones stay; anchors and isolated
+        /// ones move by F × the aligned source displacement sampled there.</summary>
+        static Vec3[] FixedPositions(Vec3[] target, Vec3[] source, Vec3[] shape, FixedVertices fixedVertices, Mat3[] localDeformation,
+                                     VertexCorrespondence vertices, SimilarityTransform align)
+        {
+            var x = (Vec3[])target.Clone();
+            for (int i = 0; i < fixedVertices.Moving.Length; i++)
+            {
+                int v = fixedVertices.Moving[i];
+                var d = align.ApplyToVector(vertices.Sample(v, s => shape[s] - source[s]));
+                x[v] = target[v] + localDeformation[i] * d;
+            }
+            return x;
         }
 
         /// <summary>Source vertices that some expression moves by more than <paramref name="tolerance"/>.</summary>
