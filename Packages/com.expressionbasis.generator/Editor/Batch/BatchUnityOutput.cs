@@ -122,6 +122,8 @@ With --unity-output, --out is optional (one OBJ per expression when given); --re
             {
                 var o = Parse(generateArgs);
                 var q = Request(o);
+                // As the window: the correspondence is kept in the project's Library folder.
+                q.CorrespondenceCache = CorrespondenceCache.ForProject();
                 var s = Settings(o, q);
                 var plan = OutputPlan.For(s, q.ShapeNames);
                 var conflicts = plan.Conflicts(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null);

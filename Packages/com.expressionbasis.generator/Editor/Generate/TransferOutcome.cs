@@ -18,5 +18,13 @@ namespace ExpressionBasis.Unity.EditorTools
         public TransferResult Result;
         /// <summary>The marker-based correspondence, when the meshes differ in topology; else null.</summary>
         public MeshCorrespondence Correspondence;
+        /// <summary>True when <see cref="Correspondence"/> came from the cache rather than being computed
+        /// (a reused one has no rounds: <see cref="MapFile.Read"/> does not load them).</summary>
+        public bool CorrespondenceReused;
+        /// <summary>The cache file of the correspondence (written or read), or null without a cache.</summary>
+        public string CorrespondenceCacheFile;
+        /// <summary>One line for the window: whether the correspondence was computed or reused; null
+        /// for meshes of the same topology.</summary>
+        public string CorrespondenceNote;
     }
 }

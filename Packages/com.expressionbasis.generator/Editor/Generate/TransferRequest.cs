@@ -21,6 +21,9 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <summary>Names the markers in messages (the asset's path).</summary>
         public string MarkersName = "correspondence markers";
         public bool Pin = true;
+        /// <summary>Where correspondences are kept between runs (the window's and batch mode's:
+        /// the project's Library/ExpressionBasis/Maps); null computes every time.</summary>
+        public CorrespondenceCache CorrespondenceCache;
         /// <summary>Full paths of the OBJ per expression to write, or empty.</summary>
         public List<string> ObjOutputFiles = new List<string>();
     }

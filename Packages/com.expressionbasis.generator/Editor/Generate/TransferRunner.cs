@@ -64,20 +64,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 SourceTriangles = source.Triangles,
                 SourceShapes = shapes.Select(s => s.Positions).ToArray(),
             };
-            ObjMesh targetObj = null;
-            if (q.TargetObjFile != null)
-            {
-                targetObj = ObjMesh.Read(q.TargetObjFile, keepLayout: true);
-                outcome.TargetLayout = ObjToUnityLayout.Build(targetObj);
-                outcome.TargetPositions = targetObj.Positions;
-                outcome.TargetTriangles = targetObj.Triangles;
-            }
-            else
-            {
-                outcome.TargetLayout = q.TargetMesh.Layout;
-                outcome.TargetPositions = q.TargetMesh.Positions;
-                outcome.TargetTriangles = q.TargetMesh.Triangles;
-            }
+            var targetObj = ReadTarget(q, outcome);
             bool sameTopology = SameTopology(q, source, outcome);
             cancel.ThrowIfCancellationRequested();
 
@@ -91,7 +78,7 @@ namespace ExpressionBasis.Unity.EditorTools
             };
             if (!sameTopology)
             {
-                var c = Correspond(q, source, outcome, cancel);
+                var c = CorrespondOrReuse(q, source, outcome, cancel);
                 outcome.Correspondence = c;
                 input.Map = c.Map;
                 input.Vertices = c.Vertices;
@@ -132,12 +119,91 @@ namespace ExpressionBasis.Unity.EditorTools
             return false;
         }
 
+        /// <summary>The target's Unity layout, positions and triangles (the OBJ, read with its
+        /// layout, or the welded Unity mesh); returns the OBJ, or null for a Unity mesh.</summary>
+        static ObjMesh ReadTarget(TransferRequest q, TransferOutcome o)
+        {
+            if (q.TargetObjFile != null)
+            {
+                var targetObj = ObjMesh.Read(q.TargetObjFile, keepLayout: true);
+                o.TargetLayout = ObjToUnityLayout.Build(targetObj);
+                o.TargetPositions = targetObj.Positions;
+                o.TargetTriangles = targetObj.Triangles;
+                return targetObj;
+            }
+            o.TargetLayout = q.TargetMesh.Layout;
+            o.TargetPositions = q.TargetMesh.Positions;
+            o.TargetTriangles = q.TargetMesh.Triangles;
+            return null;
+        }
+
+        /// <summary>The options of every correspondence the window computes (the command line's
+        /// defaults); part of the cache key.</summary>
+        static CorrespondenceOptions Options() => new CorrespondenceOptions();
+
+        /// <summary>The correspondence from <see cref="TransferRequest.CorrespondenceCache"/> when it
+        /// holds one for these meshes, markers and options, else computed (and stored there).
+        /// Says which in the progress and in <see cref="TransferOutcome.CorrespondenceNote"/>.</summary>
+        MeshCorrespondence CorrespondOrReuse(TransferRequest q, ObjMesh source, TransferOutcome o, CancellationToken cancel)
+        {
+            var cache = q.CorrespondenceCache;
+            if (cache == null)
+            {
+                var computed = Correspond(q, source, o, cancel);
+                o.CorrespondenceNote = $"Correspondence computed from {q.Markers.Pairs.Count} markers (not cached).";
+                return computed;
+            }
+            Report("correspondence: looking in the cache", 0);
+            var c = cache.GetOrCompute(source.Positions, source.Triangles, o.TargetPositions, o.TargetTriangles, q.Markers, Options(),
+                                       () => Correspond(q, source, o, cancel), out var use);
+            o.CorrespondenceReused = use.Reused;
+            o.CorrespondenceCacheFile = use.File;
+            int n = q.Markers.Pairs.Count;
+            if (use.Reused)
+            {
+                o.CorrespondenceNote = $"Correspondence reused from the cache ({use.File}): it was computed before for these meshes and {n} markers.";
+                Report("correspondence reused from the cache (same meshes and markers as before)", 1);
+            }
+            else if (use.StoreFailure == null)
+            {
+                o.CorrespondenceNote = $"Correspondence computed from {n} markers and cached ({use.File}): the next Generate with these meshes and markers reuses it.";
+                Report("correspondence computed and cached", 1);
+            }
+            else
+            {
+                o.CorrespondenceNote = $"Correspondence computed from {n} markers; it could not be cached ({use.StoreFailure}).";
+                Report("correspondence computed (not cached)", 1);
+            }
+            return c;
+        }
+
+        /// <summary>Writes the cached correspondence of this request's meshes and markers to
+        /// <paramref name="destination"/> (a map file for <c>expression-basis generate --map</c>).
+        /// Throws <see cref="InputException"/> when there is nothing to export: same topology (no
+        /// map is needed), no markers, or no map cached yet (Generate computes and caches it).</summary>
+        public static void ExportMap(TransferRequest q, string destination)
+        {
+            if (q.CorrespondenceCache == null) throw new ArgumentException("the request has no correspondence cache", nameof(q));
+            var source = ObjMesh.Read(q.SourceNeutralFile, keepLayout: false);
+            var o = new TransferOutcome();
+            ReadTarget(q, o);
+            string target = q.TargetObjFile ?? q.TargetName;
+            if (o.TargetPositions.Length == source.VertexCount && o.TargetTriangles.AsSpan().SequenceEqual(source.Triangles))
+                throw new InputException($"{target}: has the source's vertices and triangles: no correspondence map is needed (vertex i is vertex i)");
+            if (q.Markers == null)
+                throw new InputException($"{target}: a correspondence map needs correspondence markers");
+            string key = CorrespondenceCache.Key(source.Positions, source.Triangles, o.TargetPositions, o.TargetTriangles, q.Markers, Options());
+            if (!q.CorrespondenceCache.Export(key, MeshFingerprint.Of(source.VertexCount, source.Triangles),
+                                              MeshFingerprint.Of(o.TargetPositions.Length, o.TargetTriangles), destination))
+                throw new InputException("no correspondence has been computed yet for these meshes and markers: press Generate (it computes the correspondence and caches it), then export");
+        }
+
         /// <summary>The core's correspondence from the markers: bad markers throw
         /// <see cref="MarkerException"/> naming the markers and the pair; each round reports its
         /// progress; the token is honoured between and within rounds.</summary>
         MeshCorrespondence Correspond(TransferRequest q, ObjMesh source, TransferOutcome o, CancellationToken cancel)
         {
-            var options = new CorrespondenceOptions();
+            var options = Options();
             int rounds = 1 + options.ClosestPointWeights.Length, done = 0;
             Report($"correspondence from {q.Markers.Pairs.Count} markers: deforming the source onto the target", 0);
             return MeshCorrespondence.Compute(source.Positions, source.Triangles, o.TargetPositions, o.TargetTriangles,

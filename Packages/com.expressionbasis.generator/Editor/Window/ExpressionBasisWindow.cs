@@ -27,6 +27,8 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] string outputFolder = "Assets/ExpressionBasis";
 
         readonly List<string> _errors = new List<string>();
+        /// <summary>Whether the last Generate computed or reused the correspondence; an export's result.</summary>
+        string _info;
         readonly VertexCountCache _counts = new VertexCountCache();
         readonly ExpressionPreview _preview = new ExpressionPreview();
         readonly List<float> _previewWeights = new List<float>();
@@ -56,7 +58,13 @@ namespace ExpressionBasis.Unity.EditorTools
             sourceNeutral = EditorGUILayout.ObjectField("Source neutral (OBJ)", sourceNeutral, typeof(Object), false);
             DrawShapeList();
             targetNeutral = EditorGUILayout.ObjectField("Target neutral", targetNeutral, typeof(Object), true);
+            EditorGUILayout.BeginHorizontal();
             markers = (CorrespondenceMarkers)EditorGUILayout.ObjectField("Correspondence markers", markers, typeof(CorrespondenceMarkers), false);
+            bool exportMap = false;
+            EditorGUI.BeginDisabledGroup(markers == null);
+            if (GUILayout.Button("Export correspondence map…", GUILayout.Width(190f))) exportMap = true;
+            EditorGUI.EndDisabledGroup();
+            EditorGUILayout.EndHorizontal();
             pin = EditorGUILayout.Toggle("Pin still vertices", pin);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
@@ -79,9 +87,12 @@ namespace ExpressionBasis.Unity.EditorTools
             EditorGUI.EndDisabledGroup();
             EditorGUI.EndDisabledGroup();
 
+            if (_info != null) EditorGUILayout.HelpBox(_info, MessageType.Info);
             foreach (var e in _errors) EditorGUILayout.HelpBox(e, MessageType.Error);
             DrawPreview();
             EditorGUILayout.EndScrollView();
+            // The save dialog is modal: opened once every layout group is closed.
+            if (exportMap) ExportMap(settings);
         }
 
         void DrawShapeList()
@@ -160,9 +171,31 @@ namespace ExpressionBasis.Unity.EditorTools
 
         static string s_TargetOrNull(string path) => ShapeList.IsObj(path) ? path : null;
 
+        /// <summary>The request for these settings; <paramref name="targetMesh"/> is the Unity mesh
+        /// target (null for an OBJ), welded here because Unity meshes are read on the main thread only.</summary>
+        TransferRequest Request(GenerateSettings s, List<string> names, OutputPlan plan, Mesh targetMesh) =>
+            new TransferRequest
+            {
+                SourceNeutralFile = Path.GetFullPath(s.SourceNeutralPath),
+                ShapeFiles = shapes.Select(e => Path.GetFullPath(e.AssetPath)).ToList(),
+                ShapeNames = names,
+                TargetObjFile = s.TargetObjPath != null ? Path.GetFullPath(s.TargetObjPath) : null,
+                // Unity meshes may only be read on the main thread: weld here, solve there.
+                TargetMesh = targetMesh != null ? MeshWelder.Weld(targetMesh) : null,
+                TargetName = s.TargetName,
+                // A copy: the asset may change (or Undo) while the worker thread runs.
+                Markers = markers != null ? markers.ToMarkerSet() : null,
+                MarkersName = markers != null ? MarkersName(markers) : null,
+                Pin = s.Pin,
+                ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
+                // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
+                CorrespondenceCache = CorrespondenceCache.ForProject(),
+            };
+
         void Generate(GenerateSettings s)
         {
             _errors.Clear();
+            _info = null;
             var names = shapes.Select(e => e.Name).ToList();
             var plan = OutputPlan.For(s, names);
             string replace = plan.ReplaceMessage(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null || File.Exists(p));
@@ -172,21 +205,7 @@ namespace ExpressionBasis.Unity.EditorTools
             _targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(targetNeutral) : null;
             _targetRenderer = s.AssignToTarget ? TargetResolver.SkinnedRendererOf(targetNeutral) : null;
             _targetMaterials = _targetMesh != null ? TargetResolver.MaterialsOf(targetNeutral) : null;
-            var request = new TransferRequest
-            {
-                SourceNeutralFile = Path.GetFullPath(s.SourceNeutralPath),
-                ShapeFiles = shapes.Select(e => Path.GetFullPath(e.AssetPath)).ToList(),
-                ShapeNames = names,
-                TargetObjFile = s.TargetObjPath != null ? Path.GetFullPath(s.TargetObjPath) : null,
-                // Unity meshes may only be read on the main thread: weld here, solve there.
-                TargetMesh = _targetMesh != null ? MeshWelder.Weld(_targetMesh) : null,
-                TargetName = s.TargetName,
-                // A copy: the asset may change (or Undo) while the worker thread runs.
-                Markers = markers != null ? markers.ToMarkerSet() : null,
-                MarkersName = markers != null ? MarkersName(markers) : null,
-                Pin = s.Pin,
-                ObjOutputFiles = plan.ObjPaths.Select(Path.GetFullPath).ToList(),
-            };
+            var request = Request(s, names, plan, _targetMesh);
             _running = s;
             _plan = plan;
             _resultNames = names;
@@ -210,6 +229,7 @@ namespace ExpressionBasis.Unity.EditorTools
             try
             {
                 var outcome = runner.Task.Result;
+                _info = outcome.CorrespondenceNote;
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
                 OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
                 _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);
@@ -222,6 +242,31 @@ namespace ExpressionBasis.Unity.EditorTools
                 _errors.Add(ErrorText.Describe(e));
             }
             Repaint();
+        }
+
+        /// <summary>Export correspondence map…: the cached map of the current meshes and markers
+        /// (computed by Generate) written where the user says, for <c>expression-basis generate --map</c>.</summary>
+        void ExportMap(GenerateSettings s)
+        {
+            _errors.Clear();
+            _info = null;
+            if (s.SourceNeutralPath == null || (s.TargetObjPath == null && !s.TargetIsMesh))
+            {
+                _errors.Add("Export correspondence map: set the source neutral and the target first.");
+                return;
+            }
+            string path = EditorUtility.SaveFilePanel("Export correspondence map", "", (s.TargetName ?? "target") + "_map.json", "json");
+            if (string.IsNullOrEmpty(path)) return;
+            try
+            {
+                var targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(targetNeutral) : null;
+                TransferRunner.ExportMap(Request(s, new List<string>(), null, targetMesh), path);
+                _info = $"Correspondence map exported to {path} (use it with expression-basis generate --map).";
+            }
+            catch (Exception e)
+            {
+                _errors.Add("Export correspondence map: " + ErrorText.Describe(e));
+            }
         }
 
         void DrawPreview()

@@ -18,7 +18,7 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
     public class DifferentTopologyRunnerTests
     {
         // The sample head at another resolution (40 × 56 quads instead of 48 × 64, eyes 8 × 12 instead of 10 × 16).
-        static readonly SampleHead.Proportions Other = SampleHead.SourceProportions.WithResolution(40, 56, 8, 12);
+        internal static readonly SampleHead.Proportions Other = SampleHead.SourceProportions.WithResolution(40, 56, 8, 12);
         string _dir;
 
         [SetUp]
@@ -50,7 +50,7 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
 
         /// <summary>Markers where both grids have a vertex: source ring 6k ↔ target ring 5k,
         /// segment 8j ↔ 7j (vertex 1 + (ring − 1)·segments + segment), and each eye's two poles.</summary>
-        static CorrespondenceMarkers GridMarkers()
+        internal static CorrespondenceMarkers GridMarkers()
         {
             var m = ScriptableObject.CreateInstance<CorrespondenceMarkers>();
             for (int k = 1; k <= 7; k++)
