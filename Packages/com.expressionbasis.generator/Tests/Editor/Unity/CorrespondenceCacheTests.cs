@@ -15,17 +15,14 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
 {
     /// <summary>Generate computes the correspondence once per (source, target, markers, options)
     /// and reuses it from the cache folder (in Unity: Library/ExpressionBasis/Maps).</summary>
-    public class CorrespondenceCacheTests
+    public class CorrespondenceCacheTests : SampleFolderTests
     {
-        string _dir;
         string _cacheDir;
 
         [SetUp]
-        public void WriteSample()
+        public void WriteTargets()
         {
-            _dir = Path.Combine(Path.GetTempPath(), "eb-unity-cache-" + Guid.NewGuid().ToString("N"));
             _cacheDir = Path.Combine(_dir, "Library", "ExpressionBasis", "Maps");
-            CommandLine.WriteSample(_dir);
             var target = SampleHead.Neutral(DifferentTopologyRunnerTests.Other, "other_neutral");
             AtomicFile.WriteAllText(Path.Combine(_dir, "other_neutral.obj"), MeshToString.Write(target, target.Positions));
             // The same topology, slightly moved: a re-sculpted target (same fingerprint, other fit).
@@ -33,23 +30,11 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
             AtomicFile.WriteAllText(Path.Combine(_dir, "other_moved.obj"), MeshToString.Write(target, moved));
         }
 
-        [TearDown]
-        public void Remove() { if (Directory.Exists(_dir)) Directory.Delete(_dir, true); }
-
         TransferRequest Request(string target, MarkerSet markers, bool cached = true)
         {
-            var shapes = Directory.GetFiles(Path.Combine(_dir, "source_expressions"), "*.obj").OrderBy(p => p, StringComparer.Ordinal).ToList();
-            return new TransferRequest
-            {
-                SourceNeutralFile = Path.Combine(_dir, "source_neutral.obj"),
-                ShapeFiles = shapes,
-                ShapeNames = shapes.Select(Path.GetFileNameWithoutExtension).ToList(),
-                TargetObjFile = Path.Combine(_dir, target + ".obj"),
-                TargetName = target,
-                Markers = markers,
-                MarkersName = "Assets/Markers.asset",
-                CorrespondenceCache = cached ? new CorrespondenceCache(_cacheDir) : null,
-            };
+            var request = base.Request(target, markers);
+            request.CorrespondenceCache = cached ? new CorrespondenceCache(_cacheDir) : null;
+            return request;
         }
 
         static MarkerSet Markers() => DifferentTopologyRunnerTests.GridMarkers().ToMarkerSet();

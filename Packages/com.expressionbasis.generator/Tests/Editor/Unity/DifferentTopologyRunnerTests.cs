@@ -15,37 +15,16 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
 {
     /// <summary>The window's transfer between meshes of different topology: markers from the
     /// CorrespondenceMarkers asset → the core's correspondence → transfer through M → blendshapes.</summary>
-    public class DifferentTopologyRunnerTests
+    public class DifferentTopologyRunnerTests : SampleFolderTests
     {
         // The sample head at another resolution (40 × 56 quads instead of 48 × 64, eyes 8 × 12 instead of 10 × 16).
         internal static readonly SampleHead.Proportions Other = SampleHead.SourceProportions.WithResolution(40, 56, 8, 12);
-        string _dir;
 
         [SetUp]
-        public void WriteSample()
+        public void WriteOtherTessellation()
         {
-            _dir = Path.Combine(Path.GetTempPath(), "eb-unity-topo-" + Guid.NewGuid().ToString("N"));
-            CommandLine.WriteSample(_dir);
             var target = SampleHead.Neutral(Other, "other_neutral");
             AtomicFile.WriteAllText(Path.Combine(_dir, "other_neutral.obj"), MeshToString.Write(target, target.Positions));
-        }
-
-        [TearDown]
-        public void Remove() { if (Directory.Exists(_dir)) Directory.Delete(_dir, true); }
-
-        TransferRequest Request(string target, MarkerSet markers)
-        {
-            var shapes = Directory.GetFiles(Path.Combine(_dir, "source_expressions"), "*.obj").OrderBy(p => p, StringComparer.Ordinal).ToList();
-            return new TransferRequest
-            {
-                SourceNeutralFile = Path.Combine(_dir, "source_neutral.obj"),
-                ShapeFiles = shapes,
-                ShapeNames = shapes.Select(Path.GetFileNameWithoutExtension).ToList(),
-                TargetObjFile = Path.Combine(_dir, target + ".obj"),
-                TargetName = target,
-                Markers = markers,
-                MarkersName = "Assets/Markers.asset",
-            };
         }
 
         /// <summary>Markers where both grids have a vertex: source ring 6k ↔ target ring 5k,

@@ -11,32 +11,9 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
 {
     /// <summary>The window's transfer from OBJ files to a Unity mesh with blendshapes, on the
     /// core's procedural sample.</summary>
-    public class TransferRunnerTests
+    public class TransferRunnerTests : SampleFolderTests
     {
-        string _dir;
 
-        [SetUp]
-        public void WriteSample()
-        {
-            _dir = Path.Combine(Path.GetTempPath(), "eb-unity-" + Guid.NewGuid().ToString("N"));
-            CommandLine.WriteSample(_dir);
-        }
-
-        [TearDown]
-        public void Remove() { if (Directory.Exists(_dir)) Directory.Delete(_dir, true); }
-
-        TransferRequest Request()
-        {
-            var shapes = Directory.GetFiles(Path.Combine(_dir, "source_expressions"), "*.obj").OrderBy(p => p, StringComparer.Ordinal).ToList();
-            return new TransferRequest
-            {
-                SourceNeutralFile = Path.Combine(_dir, "source_neutral.obj"),
-                ShapeFiles = shapes,
-                ShapeNames = shapes.Select(Path.GetFileNameWithoutExtension).ToList(),
-                TargetObjFile = Path.Combine(_dir, "target_neutral.obj"),
-                TargetName = "target_neutral",
-            };
-        }
 
         [Test]
         public void ObjTargetBecomesAMeshWithOneBlendShapePerExpression()

@@ -14,22 +14,9 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
     /// <summary>The outputs for Unity targets: materials per submesh, a SkinnedMeshRenderer target
     /// kept rigged, marker edits recorded only on change, the preview's framing, batch mode's
     /// Unity outputs.</summary>
-    public class UnityOutputTests
+    public class UnityOutputTests : SampleFolderTests
     {
-        string _dir;
 
-        [SetUp]
-        public void WriteSample()
-        {
-            _dir = Path.Combine(Path.GetTempPath(), "eb-unity-out-" + Guid.NewGuid().ToString("N"));
-            CommandLine.WriteSample(_dir);
-        }
-
-        [TearDown]
-        public void Remove() { if (Directory.Exists(_dir)) Directory.Delete(_dir, true); }
-
-        List<string> ShapeFiles() =>
-            Directory.GetFiles(Path.Combine(_dir, "source_expressions"), "*.obj").OrderBy(p => p, StringComparer.Ordinal).ToList();
 
         [Test]
         public void CharacterHasOneMaterialPerSubmesh()
