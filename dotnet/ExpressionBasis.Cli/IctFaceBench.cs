@@ -84,8 +84,7 @@ namespace ExpressionBasis.Cli
             {
                 SourceNeutral = source.Positions, SourceTriangles = source.Triangles, SourceShapes = shapes,
                 TargetNeutral = target, TargetTriangles = triangles,
-                Map = c?.Map, Vertices = c?.Vertices, Alignment = c?.Alignment, DeformedSource = c?.DeformedSource,
-            });
+            }.Through(c));
             double seconds = result.Timings.Where(kv => kv.Key != "measure").Sum(kv => kv.Value);
             return (seconds, result);
         }

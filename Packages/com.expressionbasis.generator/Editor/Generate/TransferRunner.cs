@@ -80,10 +80,7 @@ namespace ExpressionBasis.Unity.EditorTools
             {
                 var c = CorrespondOrReuse(q, source, outcome, cancel);
                 outcome.Correspondence = c;
-                input.Map = c.Map;
-                input.Vertices = c.Vertices;
-                input.Alignment = c.Alignment;
-                input.DeformedSource = c.DeformedSource;
+                input.Through(c);
                 cancel.ThrowIfCancellationRequested();
             }
             var options = new TransferOptions { Pin = q.Pin };

@@ -103,10 +103,7 @@ namespace ExpressionBasis.Pipeline
                 Correspondence = o.MapPath != null
                     ? MapFile.Read(o.MapPath, MeshFingerprint.Of(sourceNeutral.VertexCount, sourceNeutral.Triangles), MeshFingerprint.Of(target.VertexCount, target.Triangles))
                     : ComputeCorrespondence(o, sourceNeutral, target, Log, Cancel);
-                input.Map = Correspondence.Map;
-                input.Vertices = Correspondence.Vertices;
-                input.Alignment = Correspondence.Alignment;
-                input.DeformedSource = Correspondence.DeformedSource;
+                input.Through(Correspondence);
             }
             else
             {

@@ -23,5 +23,17 @@ namespace ExpressionBasis.Solve
         /// <summary>Source-to-target alignment; null means fit it over corresponding vertices
         /// (or use the identity when <see cref="TransferOptions.Align"/> is off).</summary>
         public SimilarityTransform Alignment { get; set; }
+
+        /// <summary>Transfer across topologies through a computed or loaded correspondence: sets
+        /// M, the vertex correspondence, the alignment and the fitted source.</summary>
+        public TransferInput Through(MeshCorrespondence correspondence)
+        {
+            if (correspondence == null) return this;
+            Map = correspondence.Map;
+            Vertices = correspondence.Vertices;
+            Alignment = correspondence.Alignment;
+            DeformedSource = correspondence.DeformedSource;
+            return this;
+        }
     }
 }

@@ -52,8 +52,7 @@ namespace ExpressionBasis.Tests.Correspondence
             {
                 SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
                 TargetNeutral = target, TargetTriangles = sub.Triangles,
-                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
-            });
+            }.Through(c));
             // The subdivided surface is the source's own, so the fit can land exactly on it: the
             // remaining error is the fit's residual and the many-to-many M's averaging (measured:
             // 0.0001% mean, 0.004% max). Bound: 0.1% mean and 1% max of each expression's largest
@@ -77,8 +76,7 @@ namespace ExpressionBasis.Tests.Correspondence
             {
                 SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
                 TargetNeutral = target.Positions, TargetTriangles = target.Triangles,
-                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
-            });
+            }.Through(c));
             // What no method can beat: the source's own piecewise-linear expression read at each
             // target vertex (its nearest point on the source surface). The narrow Gaussians of the
             // mouth corners are only a few quads wide, so the two grids sample their peaks
@@ -119,8 +117,7 @@ namespace ExpressionBasis.Tests.Correspondence
             {
                 SourceNeutral = Source.Positions, SourceTriangles = Source.Triangles, SourceShapes = Shapes,
                 TargetNeutral = target.Positions, TargetTriangles = target.Triangles,
-                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
-            });
+            }.Through(c));
             // Read within the same piece: the eyeballs poke through the head's surface, and an eye
             // vertex must not read the head's motion.
             var tree = new TriangleTree(sameTopologyTarget.Positions, sameTopologyTarget.Triangles);

@@ -43,8 +43,7 @@ namespace ExpressionBasis.Tests.Correspondence
             {
                 SourceNeutral = face.Positions, SourceTriangles = face.Triangles, SourceShapes = shapes,
                 TargetNeutral = target, TargetTriangles = retessellated.Triangles,
-                Map = c.Map, Vertices = c.Vertices, Alignment = c.Alignment, DeformedSource = c.DeformedSource,
-            });
+            }.Through(c));
             double sumMean = 0;
             for (int e = 0; e < shapes.Count; e++)
             {
