@@ -9,94 +9,171 @@ namespace ExpressionBasis.Output
 {
     /// <summary>
     /// The target and its expression basis as one glTF 2.0 file (buffer embedded as base64): the
-    /// neutral mesh with one morph target per expression (position deltas) and their names in
-    /// mesh.extras.targetNames, as Blender, three.js and glTFast read them. One glTF vertex per OBJ
-    /// position, so the file has no UVs (OBJ UV seams would split vertices).
+    /// neutral mesh with one morph target per expression (position deltas), their names in
+    /// mesh.extras.targetNames as Blender, three.js and glTFast read them, UVs, smooth normals and
+    /// one primitive per OBJ material. glTF vertices carry one UV each, so OBJ positions are split
+    /// at UV seams; every copy gets its position's delta, so the seams never open.
     /// </summary>
     public static class GltfWriter
     {
         public static string Write(ObjMesh target, IReadOnlyList<Vec3[]> shapes, IReadOnlyList<string> names)
         {
-            int n = target.VertexCount;
-            int indexBytes = target.Triangles.Length * 4;
-            int positionBytes = n * 12;
+            // One glTF vertex per distinct (position, UV) pair of the faces' corners.
+            var vertexOf = new Dictionary<long, int>();
+            var position = new List<int>();
+            var uv = new List<int>();
+            var cornerVertex = new int[target.CornerPosition.Length];
+            for (int c = 0; c < cornerVertex.Length; c++)
+            {
+                int p = target.CornerPosition[c], t = target.CornerTexCoord[c];
+                long key = ((long)p << 32) | (uint)(t + 1);
+                if (!vertexOf.TryGetValue(key, out int v))
+                {
+                    v = position.Count;
+                    vertexOf[key] = v;
+                    position.Add(p);
+                    uv.Add(t);
+                }
+                cornerVertex[c] = v;
+            }
+            int n = position.Count;
+            bool hasUv = target.TexCoords.Length > 0 && uv.TrueForAll(t => t >= 0);
+            var normals = MeshAdjacency.VertexNormals(target.Positions, target.Triangles);
+
+            // Triangles per material, fanned as the core fans them.
+            int materials = Math.Max(1, target.Materials.Length);
+            var indices = new List<uint>[materials + 1]; // last: faces without a material
+            for (int m = 0; m <= materials; m++) indices[m] = new List<uint>();
+            for (int f = 0; f < target.FaceCount; f++)
+            {
+                int slot = target.FaceMaterial[f] >= 0 ? target.FaceMaterial[f] : materials;
+                int a = target.FaceStart[f];
+                for (int k = a + 1; k + 1 < target.FaceStart[f + 1]; k++)
+                {
+                    indices[slot].Add((uint)cornerVertex[a]);
+                    indices[slot].Add((uint)cornerVertex[k]);
+                    indices[slot].Add((uint)cornerVertex[k + 1]);
+                }
+            }
+
             var stream = new MemoryStream();
             var bw = new BinaryWriter(stream);
-            foreach (var i in target.Triangles) bw.Write((uint)i);
-            WriteFloats(bw, target.Positions, null, out var min, out var max);
-            var mins = new List<double[]>();
-            var maxs = new List<double[]>();
-            foreach (var shape in shapes)
+            var views = new List<(long offset, long length, int target)>();
+            var accessors = new List<Action<JsonWriter>>();
+            // Writes one buffer view and declares its accessor; returns the accessor's index.
+            int View(int targetKind, Action write, Action<JsonWriter, int> accessor)
             {
-                WriteFloats(bw, shape, target.Positions, out var mn, out var mx);
-                mins.Add(mn);
-                maxs.Add(mx);
+                long start = stream.Position;
+                write();
+                bw.Flush();
+                views.Add((start, stream.Position - start, targetKind));
+                int view = views.Count - 1;
+                accessors.Add(w => accessor(w, view));
+                return accessors.Count - 1;
             }
+            var primitives = new List<(int indices, int material)>();
+            for (int m = 0; m <= materials; m++)
+            {
+                if (indices[m].Count == 0) continue;
+                var list = indices[m];
+                int accessor = View(34963, () => { foreach (var i in list) bw.Write(i); },
+                     (w, view) => w.BeginObject().Property("bufferView", view).Property("componentType", 5125).Property("count", list.Count).Property("type", "SCALAR").EndObject());
+                primitives.Add((accessor, m < target.Materials.Length ? m : -1));
+            }
+            int positionAccessor = Vec3View(target.Positions, null, position, View, bw);
+            int normalAccessor = Vec3View(normals, null, position, View, bw, bounds: false);
+            int uvAccessor = -1;
+            if (hasUv)
+            {
+                uvAccessor = View(34962, () =>
+                {
+                    foreach (var t in uv)
+                    {
+                        bw.Write((float)target.TexCoords[2 * t]);
+                        bw.Write((float)(1 - target.TexCoords[2 * t + 1])); // glTF's v runs downwards
+                    }
+                }, (w, view) => w.BeginObject().Property("bufferView", view).Property("componentType", 5126).Property("count", n).Property("type", "VEC2").EndObject());
+            }
+            var morph = new List<int>();
+            foreach (var shape in shapes) morph.Add(Vec3View(shape, target.Positions, position, View, bw));
             bw.Flush();
             var bytes = stream.ToArray();
 
-            var w = new JsonWriter();
-            w.BeginObject();
-            w.Name("asset").BeginObject().Property("version", "2.0").Property("generator", "expression-basis").EndObject();
-            w.Property("scene", 0);
-            w.Name("scenes").BeginArray().BeginObject().Name("nodes").BeginArray().Number(0).EndArray().EndObject().EndArray();
-            w.Name("nodes").BeginArray().BeginObject().Property("name", Path.GetFileNameWithoutExtension(target.Name ?? "target")).Property("mesh", 0).EndObject().EndArray();
-            w.Name("meshes").BeginArray().BeginObject();
-            w.Name("primitives").BeginArray().BeginObject();
-            w.Name("attributes").BeginObject().Property("POSITION", 1).EndObject();
-            w.Property("indices", 0).Property("mode", 4);
-            w.Name("targets").BeginArray();
-            for (int s = 0; s < shapes.Count; s++) w.BeginObject().Property("POSITION", 2 + s).EndObject();
-            w.EndArray();
-            w.EndObject().EndArray();
-            w.Name("weights").InlineArray(new double[shapes.Count]);
-            w.Name("extras").BeginObject().Name("targetNames").BeginArray();
-            foreach (var name in names) w.String(name);
-            w.EndArray().EndObject();
-            w.EndObject().EndArray();
-
-            w.Name("buffers").BeginArray().BeginObject()
-             .Property("byteLength", bytes.Length)
-             .Property("uri", "data:application/octet-stream;base64," + Convert.ToBase64String(bytes))
-             .EndObject().EndArray();
-            w.Name("bufferViews").BeginArray();
-            w.BeginObject().Property("buffer", 0).Property("byteOffset", 0).Property("byteLength", indexBytes).Property("target", 34963).EndObject();
-            for (int s = 0; s <= shapes.Count; s++)
-                w.BeginObject().Property("buffer", 0).Property("byteOffset", indexBytes + (long)s * positionBytes)
-                 .Property("byteLength", positionBytes).Property("target", 34962).EndObject();
-            w.EndArray();
-            w.Name("accessors").BeginArray();
-            w.BeginObject().Property("bufferView", 0).Property("componentType", 5125).Property("count", target.Triangles.Length).Property("type", "SCALAR").EndObject();
-            Accessor(w, 1, n, min, max);
-            for (int s = 0; s < shapes.Count; s++) Accessor(w, 2 + s, n, mins[s], maxs[s]);
-            w.EndArray();
-            w.EndObject();
-            return w.ToString() + "\n";
-        }
-
-        static void Accessor(JsonWriter w, int view, int count, double[] min, double[] max)
-        {
-            w.BeginObject().Property("bufferView", view).Property("componentType", 5126).Property("count", count)
-             .Property("type", "VEC3").Name("min").InlineArray(min).Name("max").InlineArray(max).EndObject();
-        }
-
-        /// <summary>Writes p − basis (or p) as floats; min/max are of the floats written, as glTF requires.</summary>
-        static void WriteFloats(BinaryWriter bw, Vec3[] p, Vec3[] basis, out double[] min, out double[] max)
-        {
-            min = new[] { double.MaxValue, double.MaxValue, double.MaxValue };
-            max = new[] { double.MinValue, double.MinValue, double.MinValue };
-            for (int i = 0; i < p.Length; i++)
+            var json = new JsonWriter();
+            json.BeginObject();
+            json.Name("asset").BeginObject().Property("version", "2.0").Property("generator", "expression-basis").EndObject();
+            json.Property("scene", 0);
+            json.Name("scenes").BeginArray().BeginObject().Name("nodes").BeginArray().Number(0).EndArray().EndObject().EndArray();
+            json.Name("nodes").BeginArray().BeginObject().Property("name", Path.GetFileNameWithoutExtension(target.Name ?? "target")).Property("mesh", 0).EndObject().EndArray();
+            if (target.Materials.Length > 0)
             {
-                var v = basis == null ? p[i] : p[i] - basis[i];
-                for (int c = 0; c < 3; c++)
-                {
-                    float f = (float)v[c];
-                    bw.Write(f);
-                    if (f < min[c]) min[c] = f;
-                    if (f > max[c]) max[c] = f;
-                }
+                json.Name("materials").BeginArray();
+                foreach (var name in target.Materials)
+                    json.BeginObject().Property("name", name).Name("pbrMetallicRoughness").BeginObject().Property("metallicFactor", 0.0).Property("roughnessFactor", 0.6).EndObject().EndObject();
+                json.EndArray();
             }
-            if (p.Length == 0) { min = new double[3]; max = new double[3]; }
+            json.Name("meshes").BeginArray().BeginObject();
+            json.Name("primitives").BeginArray();
+            foreach (var (indexAccessor, material) in primitives)
+            {
+                json.BeginObject();
+                json.Name("attributes").BeginObject().Property("POSITION", positionAccessor).Property("NORMAL", normalAccessor);
+                if (uvAccessor >= 0) json.Property("TEXCOORD_0", uvAccessor);
+                json.EndObject();
+                json.Property("indices", indexAccessor).Property("mode", 4);
+                if (material >= 0) json.Property("material", material);
+                json.Name("targets").BeginArray();
+                foreach (var a in morph) json.BeginObject().Property("POSITION", a).EndObject();
+                json.EndArray();
+                json.EndObject();
+            }
+            json.EndArray();
+            json.Name("weights").InlineArray(new double[shapes.Count]);
+            json.Name("extras").BeginObject().Name("targetNames").BeginArray();
+            foreach (var name in names) json.String(name);
+            json.EndArray().EndObject();
+            json.EndObject().EndArray();
+            json.Name("buffers").BeginArray().BeginObject()
+                .Property("byteLength", bytes.Length)
+                .Property("uri", "data:application/octet-stream;base64," + Convert.ToBase64String(bytes))
+                .EndObject().EndArray();
+            json.Name("bufferViews").BeginArray();
+            foreach (var (offset, length, kind) in views)
+                json.BeginObject().Property("buffer", 0).Property("byteOffset", offset).Property("byteLength", length).Property("target", kind).EndObject();
+            json.EndArray();
+            json.Name("accessors").BeginArray();
+            foreach (var a in accessors) a(json);
+            json.EndArray();
+            json.EndObject();
+            return json.ToString() + "\n";
+        }
+
+        /// <summary>Writes p − basis (or p) per glTF vertex as floats with the min/max glTF wants
+        /// for positions and morph targets; returns the accessor's index.</summary>
+        static int Vec3View(Vec3[] p, Vec3[] basis, List<int> position, Func<int, Action, Action<JsonWriter, int>, int> view, BinaryWriter bw, bool bounds = true)
+        {
+            var min = new[] { double.MaxValue, double.MaxValue, double.MaxValue };
+            var max = new[] { double.MinValue, double.MinValue, double.MinValue };
+            return view(34962, () =>
+            {
+                foreach (int i in position)
+                {
+                    var v = basis == null ? p[i] : p[i] - basis[i];
+                    for (int c = 0; c < 3; c++)
+                    {
+                        float f = (float)v[c];
+                        bw.Write(f);
+                        if (f < min[c]) min[c] = f;
+                        if (f > max[c]) max[c] = f;
+                    }
+                }
+                if (position.Count == 0) { min = new double[3]; max = new double[3]; }
+            }, (w, v) =>
+            {
+                w.BeginObject().Property("bufferView", v).Property("componentType", 5126).Property("count", position.Count).Property("type", "VEC3");
+                if (bounds) w.Name("min").InlineArray(min).Name("max").InlineArray(max);
+                w.EndObject();
+            });
         }
     }
 }
