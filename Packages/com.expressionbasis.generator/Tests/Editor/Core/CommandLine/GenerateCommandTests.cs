@@ -172,10 +172,13 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 var input = WriteSample(temp);
                 var shapes = Path.Combine(input, "source_expressions");
                 var link = temp.File("link");
-                try { Directory.CreateSymbolicLink(link, shapes); }
-                catch (Exception e) when (e is IOException || e is UnauthorizedAccessException || e is PlatformNotSupportedException)
+                // Directory.CreateSymbolicLink is .NET 6+; Unity's Mono lacks it, so call it if it is there.
+                var create = typeof(Directory).GetMethod("CreateSymbolicLink", new[] { typeof(string), typeof(string) });
+                if (create == null) Assert.Ignore("this runtime cannot make a symbolic link");
+                try { create.Invoke(null, new object[] { link, shapes }); }
+                catch (System.Reflection.TargetInvocationException e) when (e.InnerException is IOException || e.InnerException is UnauthorizedAccessException || e.InnerException is PlatformNotSupportedException)
                 {
-                    Assert.Ignore("this file system cannot make a symbolic link: " + e.Message);
+                    Assert.Ignore("this file system cannot make a symbolic link: " + e.InnerException.Message);
                 }
                 var before = File.ReadAllText(Path.Combine(shapes, "anger.obj"));
                 var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
