@@ -118,9 +118,7 @@ namespace ExpressionBasis.Correspondence
             var pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
             var deformed = (Vec3[])aligned.Clone();
             for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
-            var x = new Vec3[unknowns];
-            for (int v = 0; v < n; v++) x[v] = deformed[v];
-            for (int t = 0; t < m; t++) if (fourth[t] >= 0) x[fourth[t]] = aligned[sourceTriangles[3 * t]] + frames_Fourth(aligned, sourceTriangles, t);
+            var x = new Vec3[unknowns]; // each round's solution: vertices, then fourth vertices
 
             var weights = new[] { 0.0 }.Concat(options.ClosestPointWeights).ToArray();
             double maxDistance = options.MaxDistance * targetDiagonal;
@@ -181,12 +179,6 @@ namespace ExpressionBasis.Correspondence
             }
             result.Deformed = deformed;
             return result;
-        }
-
-        static Vec3 frames_Fourth(Vec3[] p, int[] tri, int t)
-        {
-            var frame = SourceGradient.Frame(p, tri, t);
-            return frame.Column(2);
         }
 
         static double MeanEdgeLength(Vec3[] p, int[] tri)
