@@ -62,53 +62,12 @@ namespace ExpressionBasis.Correspondence
             int size = 0;
             for (int u = 0; u < unknowns; u++) column[u] = isFixed[u] ? -1 : size++;
 
-            // The constant part: smoothness and identity.
+            // The constant part: smoothness and identity, and the ordering, once for every round.
             var neighbours = MeshAdjacency.EdgeNeighbours(sourceTriangles, frames.Valid);
-            var asm = new LeastSquaresAssembler(column, size, fixedValue, 64 * neighbours.Count + 16 * m + size);
-            var idx = new int[8];
-            var coef = new double[8];
             var coefficients = new Vec3[4 * m];
             for (int t = 0; t < m; t++)
-            {
-                if (!frames.Valid[t]) continue;
-                var inv = frames.InverseNeutralFrame[t];
-                Vec3 r1 = inv.Row(0), r2 = inv.Row(1), r3 = inv.Row(2);
-                coefficients[4 * t] = -(r1 + r2 + r3);
-                coefficients[4 * t + 1] = r1;
-                coefficients[4 * t + 2] = r2;
-                coefficients[4 * t + 3] = r3;
-            }
-            void Corners(int t, int[] into, int offset)
-            {
-                into[offset] = sourceTriangles[3 * t];
-                into[offset + 1] = sourceTriangles[3 * t + 1];
-                into[offset + 2] = sourceTriangles[3 * t + 2];
-                into[offset + 3] = fourth[t];
-            }
-            // Row d of the equations is column d of T: Σₖ cₖ[d] xₖ (per coordinate, so the rhs of
-            // the identity row d for coordinate c is δ_cd).
-            for (int t = 0; t < m; t++)
-            {
-                if (!frames.Valid[t]) continue;
-                Corners(t, idx, 0);
-                for (int d = 0; d < 3; d++)
-                {
-                    for (int k = 0; k < 4; k++) coef[k] = coefficients[4 * t + k][d];
-                    var rhs = d == 0 ? new Vec3(1, 0, 0) : d == 1 ? new Vec3(0, 1, 0) : new Vec3(0, 0, 1);
-                    asm.AddRow(idx, coef, 4, rhs, options.IdentityWeight);
-                }
-            }
-            foreach (var (i, j) in neighbours)
-            {
-                Corners(i, idx, 0);
-                Corners(j, idx, 4);
-                for (int d = 0; d < 3; d++)
-                {
-                    for (int k = 0; k < 4; k++) { coef[k] = coefficients[4 * i + k][d]; coef[4 + k] = -coefficients[4 * j + k][d]; }
-                    asm.AddRow(idx, coef, 8, Vec3.Zero, options.SmoothnessWeight);
-                }
-            }
-            asm.AddDiagonalStructure();
+                if (frames.Valid[t]) Array.Copy(frames.OperatorRows(t), 0, coefficients, 4 * t, 4);
+            var asm = ConstantTerms(sourceTriangles, frames.Valid, fourth, coefficients, neighbours, column, size, fixedValue, options);
             var a0 = asm.Matrix();
             var diagonal = LeastSquaresAssembler.DiagonalPositions(a0);
             var ordering = AMD.Generate(a0, ColumnOrdering.MinimumDegreeAtPlusA);
@@ -179,6 +138,50 @@ namespace ExpressionBasis.Correspondence
             }
             result.Deformed = deformed;
             return result;
+        }
+
+        /// <summary>
+        /// w_I E_I + w_S E_S as least-squares rows. Row d of a triangle's equations is column d of
+        /// its T = Σₖ cₖ[d] xₖ, per coordinate, so the identity row d for coordinate c has the
+        /// right-hand side δ_cd and the smoothness rows T_i − T_j have zero.
+        /// </summary>
+        static LeastSquaresAssembler ConstantTerms(int[] tri, bool[] valid, int[] fourth, Vec3[] coefficients, List<(int, int)> neighbours,
+                                                   int[] column, int size, Vec3[] fixedValue, CorrespondenceOptions options)
+        {
+            int m = valid.Length;
+            var asm = new LeastSquaresAssembler(column, size, fixedValue, 64 * neighbours.Count + 16 * m + size);
+            var idx = new int[8];
+            var coef = new double[8];
+            void Corners(int t, int offset)
+            {
+                idx[offset] = tri[3 * t];
+                idx[offset + 1] = tri[3 * t + 1];
+                idx[offset + 2] = tri[3 * t + 2];
+                idx[offset + 3] = fourth[t];
+            }
+            for (int t = 0; t < m; t++)
+            {
+                if (!valid[t]) continue;
+                Corners(t, 0);
+                for (int d = 0; d < 3; d++)
+                {
+                    for (int k = 0; k < 4; k++) coef[k] = coefficients[4 * t + k][d];
+                    var rhs = d == 0 ? new Vec3(1, 0, 0) : d == 1 ? new Vec3(0, 1, 0) : new Vec3(0, 0, 1);
+                    asm.AddRow(idx, coef, 4, rhs, options.IdentityWeight);
+                }
+            }
+            foreach (var (i, j) in neighbours)
+            {
+                Corners(i, 0);
+                Corners(j, 4);
+                for (int d = 0; d < 3; d++)
+                {
+                    for (int k = 0; k < 4; k++) { coef[k] = coefficients[4 * i + k][d]; coef[4 + k] = -coefficients[4 * j + k][d]; }
+                    asm.AddRow(idx, coef, 8, Vec3.Zero, options.SmoothnessWeight);
+                }
+            }
+            asm.AddDiagonalStructure(); // so each round adds its closest-point weights in place
+            return asm;
         }
 
         static double MeanEdgeLength(Vec3[] p, int[] tri)

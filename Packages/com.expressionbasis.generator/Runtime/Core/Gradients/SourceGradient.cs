@@ -60,5 +60,18 @@ namespace ExpressionBasis.Gradients
 
         /// <summary>S_j for the expression with vertex positions <paramref name="shape"/>.</summary>
         public Mat3 Gradient(int j, Vec3[] shape) => SourceGradient.Frame(shape, Triangles, j) * InverseNeutralFrame[j];
+
+        /// <summary>
+        /// Equation (1) as a linear operator on the triangle's three vertices and its fourth:
+        /// S_j = Ṽ V⁻¹ = Σₖ x̃ₖ cₖᵀ with c₂, c₃, c₄ the rows of V⁻¹ and c₁ = −(c₂ + c₃ + c₄), so
+        /// column d of S_j is Σₖ cₖ[d] x̃ₖ. The correspondence solve takes the fourth vertex as an
+        /// unknown too (Sumner &amp; Popović), which is what makes its smoothness term vanish at rest.
+        /// </summary>
+        public Vec3[] OperatorRows(int j)
+        {
+            var inv = InverseNeutralFrame[j];
+            Vec3 r1 = inv.Row(0), r2 = inv.Row(1), r3 = inv.Row(2);
+            return new[] { -(r1 + r2 + r3), r1, r2, r3 };
+        }
     }
 }
