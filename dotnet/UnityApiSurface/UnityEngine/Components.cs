@@ -47,6 +47,8 @@ namespace UnityEngine
 
     public class Transform : Component
     {
+        protected Transform() { }
+
         public Vector3 position { get; set; }
         public Quaternion rotation { get; set; } = Quaternion.identity;
         public Vector3 forward => rotation * Vector3.forward;
@@ -108,14 +110,31 @@ namespace UnityEngine
 
     public sealed class Light : Behaviour { }
 
+    /// <summary>Unity's three public constructors, so that overload resolution here is Unity's
+    /// (a bare <c>new Material(null)</c> is ambiguous there, and must be here too). Unity throws
+    /// on a null shader.</summary>
     public class Material : Object
     {
-        public Material(Shader shader) { }
+        public Material(Shader shader)
+        {
+            if (shader == null) throw new ArgumentNullException(nameof(shader));
+            this.shader = shader;
+        }
+
+        public Material(Material source) { shader = source?.shader; }
+
+        [Obsolete("Creating materials from shader source string will be removed in the future. Use Shader assets instead.", false)]
+        public Material(string contents) { }
+
+        internal Shader shader;
     }
 
     public sealed class Shader : Object
     {
-        public static Shader Find(string name) => null;
+        Shader() { }
+
+        /// <summary>The surface knows every shader name (the engine would look it up).</summary>
+        public static Shader Find(string name) => new Shader { name = name };
     }
 
     public static class Debug

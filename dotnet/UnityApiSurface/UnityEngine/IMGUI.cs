@@ -23,9 +23,9 @@ namespace UnityEngine
         public void Use() => type = EventType.Used;
     }
 
-    public sealed class GUILayoutOption { }
+    public sealed class GUILayoutOption { internal GUILayoutOption() { } }
 
-    public class GUIStyle
+    public sealed class GUIStyle
     {
         public GUIStyle() { }
 

@@ -34,6 +34,7 @@ namespace UnityEngine
     }
 
     /// <summary>Surface of UnityEngine.Matrix4x4: opaque here; the preview passes it to the renderer.</summary>
+    /// <summary>Opaque here: the glue only passes matrices to the preview, so no element is stored.</summary>
     public struct Matrix4x4
     {
         public static Matrix4x4 identity => new Matrix4x4();
@@ -42,9 +43,11 @@ namespace UnityEngine
 
     public struct Ray
     {
-        public Ray(Vector3 origin, Vector3 direction) { this.origin = origin; this.direction = direction.normalized; }
-        public Vector3 origin { get; set; }
-        public Vector3 direction { get; set; }
+        Vector3 _origin, _direction;
+        public Ray(Vector3 origin, Vector3 direction) { _origin = origin; _direction = direction.normalized; }
+        public Vector3 origin { get => _origin; set => _origin = value; }
+        // As Unity: the setter normalises.
+        public Vector3 direction { get => _direction; set => _direction = value.normalized; }
     }
 
     public struct Rect

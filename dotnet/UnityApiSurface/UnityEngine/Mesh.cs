@@ -98,8 +98,11 @@ namespace UnityEngine
 
         public int[] GetTriangles(int submesh) => (int[])SubMesh(submesh).Clone();
 
+        // Unity's overloads: its [DefaultValue] attributes are not C# defaults, so every parameter
+        // of these is required.
         public void SetTriangles(int[] triangles, int submesh) => SetTriangles(triangles, submesh, true, 0);
-        public void SetTriangles(int[] triangles, int submesh, bool calculateBounds = true, int baseVertex = 0)
+        public void SetTriangles(int[] triangles, int submesh, bool calculateBounds) => SetTriangles(triangles, submesh, calculateBounds, 0);
+        public void SetTriangles(int[] triangles, int submesh, bool calculateBounds, int baseVertex)
         {
             SubMesh(submesh);
             var t = new int[triangles.Length];

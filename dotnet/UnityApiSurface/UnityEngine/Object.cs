@@ -30,6 +30,28 @@ namespace UnityEngine
         internal virtual Object CloneForInstantiate() => (Object)MemberwiseClone();
 
         public override string ToString() => name ?? GetType().Name;
+
+        // Unity's "fake null": a destroyed object compares equal to null and converts to false.
+        public static bool operator ==(Object x, Object y) => CompareBaseObjects(x, y);
+        public static bool operator !=(Object x, Object y) => !CompareBaseObjects(x, y);
+        public static implicit operator bool(Object exists) => !CompareBaseObjects(exists, null);
+
+        public override bool Equals(object other)
+        {
+            var o = other as Object;
+            if (o == null && other != null && !(other is Object)) return false;
+            return CompareBaseObjects(this, o);
+        }
+
+        public override int GetHashCode() => base.GetHashCode();
+
+        static bool CompareBaseObjects(Object a, Object b)
+        {
+            bool aNull = ReferenceEquals(a, null) || a.destroyed;
+            bool bNull = ReferenceEquals(b, null) || b.destroyed;
+            if (aNull || bNull) return aNull && bNull;
+            return ReferenceEquals(a, b);
+        }
     }
 
     [Flags]

@@ -31,8 +31,8 @@ namespace ExpressionBasis.Unity.Tests
         [Test]
         public void EverySubmeshGetsAMaterial()
         {
-            var skin = new Material(null);
-            var fallback = new Material(null);
+            var skin = new Material(Shader.Find("Hidden/Internal-Colored"));
+            var fallback = new Material(Shader.Find("Hidden/Internal-Colored"));
             var m = MaterialSlots.For(11, new[] { skin }, fallback);
             Assert.That(m, Has.Length.EqualTo(11));
             Assert.That(m[0], Is.SameAs(skin));

@@ -26,7 +26,7 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
             var go = OutputWriter.CreateCharacter(mesh, "three");
             var smr = go.GetComponent<SkinnedMeshRenderer>();
             Assert.That(smr.sharedMaterials, Has.Length.EqualTo(3));
-            var mine = new[] { new Material(null), new Material(null), new Material(null) };
+            var mine = new[] { new Material(Shader.Find("Hidden/Internal-Colored")), new Material(Shader.Find("Hidden/Internal-Colored")), new Material(Shader.Find("Hidden/Internal-Colored")) };
             Assert.That(OutputWriter.CreateCharacter(mesh, "three", mine).GetComponent<SkinnedMeshRenderer>().sharedMaterials, Is.EqualTo(mine),
                 "a Unity target's own materials are reused");
         }
