@@ -23,11 +23,11 @@ namespace ExpressionBasis.Unity
             return d;
         }
 
-        /// <param name="neutralNormals">Per-position normals of the neutral (<see cref="PositionNormals"/>), computed once for all shapes.</param>
+        /// <param name="neutralNormals">Per-position normals of the neutral (<see cref="MeshAdjacency.VertexNormals"/>, over positions, so every copy of a position along a seam gets the same normal change), computed once for all shapes.</param>
         /// <param name="triangles">Triangles over positions, in the core's (OBJ) handedness.</param>
         public static Vector3[] Normals(int[] vertexToPosition, Vec3[] neutralNormals, Vec3[] shape, int[] triangles)
         {
-            var shapeNormals = PositionNormals.Compute(shape, triangles);
+            var shapeNormals = MeshAdjacency.VertexNormals(shape, triangles);
             var d = new Vector3[vertexToPosition.Length];
             for (int v = 0; v < d.Length; v++)
             {

@@ -5,66 +5,44 @@ using UnityEngine;
 namespace ExpressionBasis.Unity
 {
     /// <summary>
-    /// Splits an OBJ mesh into Unity vertices: one per distinct (position, UV, normal) corner, so
-    /// positions are duplicated only along UV and normal seams. Each face is fanned exactly as
-    /// the core fans it (corners a, k, k+1, here with the winding reversed), but faces are grouped
-    /// into one submesh per material in order of first use, so the submeshes' triangles taken in
-    /// order are the core's triangles only when the file uses one material (or its faces are
-    /// already sorted by material). Nothing relies on that order: blendshape deltas go through
-    /// <see cref="UnityMeshLayout.VertexToPosition"/>, and the math uses the core's own triangles.
+    /// Splits an OBJ mesh into Unity vertices: one per distinct (position, UV, normal) corner
+    /// (<see cref="CornerVertices"/>, as the glTF writer splits them), so positions are duplicated
+    /// only along UV and normal seams, and one submesh per material in order of first use. Unity's
+    /// handedness is the mirror of the OBJ's: x negated, each triangle's winding reversed.
+    /// Blendshape deltas go through <see cref="UnityMeshLayout.VertexToPosition"/>; the math uses
+    /// the core's own triangles, so nothing relies on the submeshes' triangle order.
     /// </summary>
     public static class ObjToUnityLayout
     {
         public static UnityMeshLayout Build(ObjMesh obj)
         {
+            var split = new CornerVertices(obj, splitAtNormals: true);
             bool hasUv = obj.TexCoords.Length > 0;
             bool hasNormals = obj.Normals.Length > 0;
-            var corners = new Dictionary<(int p, int t, int n), int>();
-            var vertices = new List<Vector3>();
-            var normals = new List<Vector3>();
-            var uvs = new List<Vector2>();
-            var map = new List<int>();
-            var groups = new Dictionary<int, List<int>>();
             var layout = new UnityMeshLayout { PositionCount = obj.VertexCount };
-
-            int VertexOf(int corner)
+            var vertices = new Vector3[split.Count];
+            var uvs = hasUv ? new Vector2[split.Count] : null;
+            var normals = hasNormals ? new Vector3[split.Count] : null;
+            for (int v = 0; v < split.Count; v++)
             {
-                int p = obj.CornerPosition[corner];
-                int t = hasUv ? obj.CornerTexCoord[corner] : -1;
-                int n = hasNormals ? obj.CornerNormal[corner] : -1;
-                if (corners.TryGetValue((p, t, n), out int v)) return v;
-                v = vertices.Count;
-                corners.Add((p, t, n), v);
-                vertices.Add(Handedness.ToUnity(obj.Positions[p]));
-                map.Add(p);
-                if (hasUv) uvs.Add(t >= 0 ? new Vector2((float)obj.TexCoords[2 * t], (float)obj.TexCoords[2 * t + 1]) : Vector2.zero);
-                if (hasNormals) normals.Add(n >= 0 ? Handedness.ToUnity(obj.Normals[n]).normalized : Vector3.zero);
-                return v;
+                vertices[v] = Handedness.ToUnity(obj.Positions[split.Position[v]]);
+                int t = split.TexCoord[v], n = split.Normal[v];
+                if (hasUv) uvs[v] = t >= 0 ? new Vector2((float)obj.TexCoords[2 * t], (float)obj.TexCoords[2 * t + 1]) : Vector2.zero;
+                if (hasNormals) normals[v] = n >= 0 ? Handedness.ToUnity(obj.Normals[n]).normalized : Vector3.zero;
             }
-
-            for (int f = 0; f < obj.FaceCount; f++)
+            for (int g = 0; g < split.Groups.Count; g++)
             {
-                int material = obj.FaceMaterial.Length > f ? obj.FaceMaterial[f] : -1;
-                if (!groups.TryGetValue(material, out var tris))
-                {
-                    tris = new List<int>();
-                    groups.Add(material, tris);
-                    layout.SubMeshMaterials.Add(material >= 0 ? obj.Materials[material] : null);
-                }
-                int a = obj.FaceStart[f], end = obj.FaceStart[f + 1];
-                for (int k = a + 1; k + 1 < end; k++)
-                {
-                    // Winding reversed (a, k+1, k) for the mirror into Unity's handedness.
-                    tris.Add(VertexOf(a));
-                    tris.Add(VertexOf(k + 1));
-                    tris.Add(VertexOf(k));
-                }
+                var triangles = (int[])split.Groups[g].Clone();
+                for (int i = 0; i < triangles.Length; i += 3)
+                    (triangles[i + 1], triangles[i + 2]) = (triangles[i + 2], triangles[i + 1]); // mirrored: winding reversed
+                layout.SubMeshes.Add(triangles);
+                int material = split.GroupMaterial[g];
+                layout.SubMeshMaterials.Add(material >= 0 ? obj.Materials[material] : null);
             }
-            foreach (var g in groups.Values) layout.SubMeshes.Add(g.ToArray());
-            layout.Vertices = vertices.ToArray();
-            layout.VertexToPosition = map.ToArray();
-            layout.Uv = hasUv ? uvs.ToArray() : null;
-            layout.Normals = hasNormals ? normals.ToArray() : null;
+            layout.Vertices = vertices;
+            layout.VertexToPosition = split.Position;
+            layout.Uv = uvs;
+            layout.Normals = normals;
             return layout;
         }
     }

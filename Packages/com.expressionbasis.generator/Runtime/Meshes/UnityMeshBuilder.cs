@@ -49,7 +49,7 @@ namespace ExpressionBasis.Unity
         {
             if (mesh.vertexCount != layout.VertexCount)
                 throw new System.InvalidOperationException($"{mesh.name}: has {mesh.vertexCount} vertices but the transfer was computed for {layout.VertexCount}; was the mesh changed while Generate ran?");
-            var neutralNormals = PositionNormals.Compute(neutral, triangles);
+            var neutralNormals = MeshAdjacency.VertexNormals(neutral, triangles);
             var dv = new Vector3[shapes.Count][];
             var dn = new Vector3[shapes.Count][];
             for (int i = 0; i < shapes.Count; i++)

@@ -56,7 +56,7 @@ namespace ExpressionBasis.Unity.Tests
             var dn = new Vector3[mesh.vertexCount];
             mesh.GetBlendShapeFrameVertices(0, 0, new Vector3[mesh.vertexCount], dn, null);
             Assert.That(dn[0].sqrMagnitude, Is.GreaterThan(1e-4f), "a neighbour of the lifted vertex tilts");
-            var neutral = PositionNormals.Compute(grid.Positions, grid.Triangles);
+            var neutral = MeshAdjacency.VertexNormals(grid.Positions, grid.Triangles);
             Assert.That(neutral[4].Z, Is.EqualTo(1.0).Within(1e-12), "the grid faces +z in the core's frame");
         }
 

@@ -25,12 +25,7 @@ namespace ExpressionBasis.Correspondence
             w.BeginObject().Property("format", Format).Property("version", Version);
             Fingerprint(w, "source", c.Source);
             Fingerprint(w, "target", c.Target);
-            var a = c.Alignment;
-            var r = a.Rotation;
-            w.Name("alignment").BeginObject().Property("scale", a.Scale)
-             .Name("rotation").InlineArray(new[] { r.M00, r.M01, r.M02, r.M10, r.M11, r.M12, r.M20, r.M21, r.M22 })
-             .Name("translation").InlineArray(new[] { a.Translation.X, a.Translation.Y, a.Translation.Z })
-             .EndObject();
+            Alignment(w.Name("alignment"), c.Alignment);
             w.Property("propagatedTriangles", c.PropagatedTriangles);
             w.Name("pairs").BeginObject()
              .Name("source").InlineArray(ToDoubles(c.Map.Source))
@@ -54,6 +49,22 @@ namespace ExpressionBasis.Correspondence
             w.EndArray();
             w.EndObject();
             return w.ToString() + "\n";
+        }
+
+        /// <summary>A similarity as JSON, the same in maps and reports: scale, rotation (row-major,
+        /// and as axis and degrees for people), translation, and the fit's RMS residual.</summary>
+        public static void Alignment(JsonWriter w, SimilarityTransform a)
+        {
+            var r = a.Rotation;
+            var (degrees, axis) = a.AxisAngle();
+            w.BeginObject()
+             .Property("scale", a.Scale)
+             .Property("rotationDegrees", degrees)
+             .Name("rotationAxis").InlineArray(new[] { axis.X, axis.Y, axis.Z })
+             .Name("rotation").InlineArray(new[] { r.M00, r.M01, r.M02, r.M10, r.M11, r.M12, r.M20, r.M21, r.M22 })
+             .Name("translation").InlineArray(new[] { a.Translation.X, a.Translation.Y, a.Translation.Z })
+             .Property("rmsError", a.RmsError)
+             .EndObject();
         }
 
         public static void Round(JsonWriter w, CorrespondenceRound round)

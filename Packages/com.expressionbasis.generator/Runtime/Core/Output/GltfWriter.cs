@@ -18,43 +18,13 @@ namespace ExpressionBasis.Output
     {
         public static string Write(ObjMesh target, IReadOnlyList<Vec3[]> shapes, IReadOnlyList<string> names)
         {
-            // One glTF vertex per distinct (position, UV) pair of the faces' corners.
-            var vertexOf = new Dictionary<long, int>();
-            var position = new List<int>();
-            var uv = new List<int>();
-            var cornerVertex = new int[target.CornerPosition.Length];
-            for (int c = 0; c < cornerVertex.Length; c++)
-            {
-                int p = target.CornerPosition[c], t = target.CornerTexCoord[c];
-                long key = ((long)p << 32) | (uint)(t + 1);
-                if (!vertexOf.TryGetValue(key, out int v))
-                {
-                    v = position.Count;
-                    vertexOf[key] = v;
-                    position.Add(p);
-                    uv.Add(t);
-                }
-                cornerVertex[c] = v;
-            }
-            int n = position.Count;
-            bool hasUv = target.TexCoords.Length > 0 && uv.TrueForAll(t => t >= 0);
+            // One glTF vertex per distinct (position, UV) corner; triangles grouped per material.
+            var split = new CornerVertices(target, splitAtNormals: false);
+            var position = new List<int>(split.Position);
+            var uv = split.TexCoord;
+            int n = split.Count;
+            bool hasUv = target.TexCoords.Length > 0 && Array.TrueForAll(uv, t => t >= 0);
             var normals = MeshAdjacency.VertexNormals(target.Positions, target.Triangles);
-
-            // Triangles per material, fanned as the core fans them.
-            int materials = Math.Max(1, target.Materials.Length);
-            var indices = new List<uint>[materials + 1]; // last: faces without a material
-            for (int m = 0; m <= materials; m++) indices[m] = new List<uint>();
-            for (int f = 0; f < target.FaceCount; f++)
-            {
-                int slot = target.FaceMaterial[f] >= 0 ? target.FaceMaterial[f] : materials;
-                int a = target.FaceStart[f];
-                for (int k = a + 1; k + 1 < target.FaceStart[f + 1]; k++)
-                {
-                    indices[slot].Add((uint)cornerVertex[a]);
-                    indices[slot].Add((uint)cornerVertex[k]);
-                    indices[slot].Add((uint)cornerVertex[k + 1]);
-                }
-            }
 
             var stream = new MemoryStream();
             var bw = new BinaryWriter(stream);
@@ -72,13 +42,12 @@ namespace ExpressionBasis.Output
                 return accessors.Count - 1;
             }
             var primitives = new List<(int indices, int material)>();
-            for (int m = 0; m <= materials; m++)
+            for (int g = 0; g < split.Groups.Count; g++)
             {
-                if (indices[m].Count == 0) continue;
-                var list = indices[m];
-                int accessor = View(34963, () => { foreach (var i in list) bw.Write(i); },
-                     (w, view) => w.BeginObject().Property("bufferView", view).Property("componentType", 5125).Property("count", list.Count).Property("type", "SCALAR").EndObject());
-                primitives.Add((accessor, m < target.Materials.Length ? m : -1));
+                var list = split.Groups[g];
+                int accessor = View(34963, () => { foreach (var i in list) bw.Write((uint)i); },
+                     (w, view) => w.BeginObject().Property("bufferView", view).Property("componentType", 5125).Property("count", list.Length).Property("type", "SCALAR").EndObject());
+                primitives.Add((accessor, split.GroupMaterial[g]));
             }
             int positionAccessor = Vec3View(target.Positions, null, position, View, bw);
             int normalAccessor = Vec3View(normals, null, position, View, bw, bounds: false);

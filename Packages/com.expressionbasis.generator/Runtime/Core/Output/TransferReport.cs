@@ -18,18 +18,7 @@ namespace ExpressionBasis.Output
             w.Name("inputs").BeginObject();
             foreach (var kv in inputs) w.Property(kv.Key, kv.Value);
             w.EndObject();
-            var (degrees, axis) = r.Alignment.AxisAngle();
-            w.Name("alignment").BeginObject()
-             .Property("scale", r.Alignment.Scale)
-             .Property("rotationDegrees", degrees)
-             .Name("rotationAxis").InlineArray(new[] { axis.X, axis.Y, axis.Z })
-             .Name("rotation").InlineArray(new[] {
-                 r.Alignment.Rotation.M00, r.Alignment.Rotation.M01, r.Alignment.Rotation.M02,
-                 r.Alignment.Rotation.M10, r.Alignment.Rotation.M11, r.Alignment.Rotation.M12,
-                 r.Alignment.Rotation.M20, r.Alignment.Rotation.M21, r.Alignment.Rotation.M22 })
-             .Name("translation").InlineArray(new[] { r.Alignment.Translation.X, r.Alignment.Translation.Y, r.Alignment.Translation.Z })
-             .Property("rmsError", r.Alignment.RmsError)
-             .EndObject();
+            Correspondence.MapFile.Alignment(w.Name("alignment"), r.Alignment);
             w.Name("solve").BeginObject()
              .Property("freeVertices", r.FreeVertexCount)
              .Property("pinnedVertices", r.PinnedCount)

@@ -54,66 +54,43 @@ namespace ExpressionBasis.Solve
         public static FixedVertices Plan(Vec3[] target, int[] triangles, bool[] usedTriangle, bool[] still)
         {
             int n = target.Length;
-            var parent = new int[n];
-            for (int i = 0; i < n; i++) parent[i] = i;
-            var touched = new bool[n];
-            for (int j = 0; j < usedTriangle.Length; j++)
-            {
-                if (!usedTriangle[j]) continue;
-                int a = triangles[3 * j], b = triangles[3 * j + 1], c = triangles[3 * j + 2];
-                touched[a] = touched[b] = touched[c] = true;
-                Union(parent, a, b);
-                Union(parent, a, c);
-            }
+            var piece = MeshAdjacency.Pieces(n, triangles, usedTriangle, out int pieces);
             var kind = new FixedKind[n];
             var moving = new List<int>();
-            var hasPin = new Dictionary<int, bool>();
-            var centroid = new Dictionary<int, (Vec3 sum, int count)>();
+            var hasPin = new bool[pieces];
+            var sum = new Vec3[pieces];
+            var count = new int[pieces];
             for (int v = 0; v < n; v++)
             {
-                if (!touched[v])
+                int r = piece[v];
+                if (r < 0)
                 {
-                    kind[v] = FixedKind.Isolated;
+                    kind[v] = FixedKind.Isolated; // touched by no used triangle
                     moving.Add(v);
                     continue;
                 }
-                int r = Find(parent, v);
-                bool pin = still != null && still[v];
-                if (pin) kind[v] = FixedKind.Pinned;
-                hasPin[r] = (hasPin.TryGetValue(r, out var h) && h) || pin;
-                centroid.TryGetValue(r, out var cs);
-                centroid[r] = (cs.sum + target[v], cs.count + 1);
+                if (still != null && still[v]) { kind[v] = FixedKind.Pinned; hasPin[r] = true; }
+                sum[r] += target[v];
+                count[r]++;
             }
-            var best = new Dictionary<int, (int v, double d)>();
+            var best = new int[pieces];
+            var bestDistance = new double[pieces];
+            for (int r = 0; r < pieces; r++) { best[r] = -1; bestDistance[r] = double.MaxValue; }
             for (int v = 0; v < n; v++)
             {
-                if (!touched[v]) continue;
-                int r = Find(parent, v);
-                if (hasPin[r]) continue;
-                var (sum, count) = centroid[r];
-                double d = (target[v] - sum / count).LengthSquared;
-                if (!best.TryGetValue(r, out var b) || d < b.d) best[r] = (v, d);
+                int r = piece[v];
+                if (r < 0 || hasPin[r]) continue;
+                double d = (target[v] - sum[r] / count[r]).LengthSquared;
+                if (d < bestDistance[r]) { bestDistance[r] = d; best[r] = v; }
             }
-            foreach (var b in best.Values)
+            for (int r = 0; r < pieces; r++)
             {
-                kind[b.v] = FixedKind.Anchor;
-                moving.Add(b.v);
+                if (best[r] < 0) continue;
+                kind[best[r]] = FixedKind.Anchor;
+                moving.Add(best[r]);
             }
             moving.Sort();
-            return new FixedVertices(kind, hasPin.Count, moving.ToArray());
-        }
-
-        static int Find(int[] p, int x)
-        {
-            while (p[x] != x) { p[x] = p[p[x]]; x = p[x]; }
-            return x;
-        }
-
-        static void Union(int[] p, int a, int b)
-        {
-            a = Find(p, a);
-            b = Find(p, b);
-            if (a != b) p[a < b ? b : a] = a < b ? a : b;
+            return new FixedVertices(kind, pieces, moving.ToArray());
         }
     }
 }
