@@ -52,8 +52,7 @@ namespace ExpressionBasis.Unity.EditorTools
             {
                 cancel.ThrowIfCancellationRequested();
                 shapes[i] = ObjMesh.Read(q.ShapeFiles[i], keepLayout: false);
-                if (shapes[i].VertexCount != source.VertexCount)
-                    throw new InputException($"{q.ShapeFiles[i]}: has {shapes[i].VertexCount} vertices but the source neutral {q.SourceNeutralFile} has {source.VertexCount}; every source expression must share the neutral's vertices");
+                SourceShapeCheck.VertexCount(q.ShapeFiles[i], shapes[i].VertexCount, q.SourceNeutralFile, source.VertexCount);
                 Report("reading", (i + 1.0) / shapes.Length);
             }
 

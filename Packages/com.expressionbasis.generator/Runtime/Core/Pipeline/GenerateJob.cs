@@ -86,8 +86,7 @@ namespace ExpressionBasis.Pipeline
                 }));
             Target = target;
             for (int i = 0; i < shapes.Length; i++)
-                if (shapes[i].Length != sourceNeutral.VertexCount)
-                    throw new InputException($"{shapePaths[i]}: has {shapes[i].Length} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; every source shape must share the neutral's vertices");
+                SourceShapeCheck.VertexCount(shapePaths[i], shapes[i].Length, o.SourceNeutral, sourceNeutral.VertexCount);
             Mark("read", clock);
 
             var input = new TransferInput
