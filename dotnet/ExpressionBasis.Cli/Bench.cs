@@ -95,14 +95,14 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
         static int Measure(GenerateOptions options, bool reference, TextWriter output)
         {
             // Warm-up on the same input so that JIT compilation is not counted as work.
-            new GenerateJob(options).Run();
+            new GenerateJob().Run(GenerateCommand.Request(options));
             GC.Collect();
             GC.WaitForPendingFinalizers();
-            var job = new GenerateJob(options);
+            var request = GenerateCommand.Request(options);
             var wall = Stopwatch.StartNew();
-            job.Run();
+            var job = new GenerateJob().Run(request);
             wall.Stop();
-            var r = job.Result;
+            var r = job.Transfer;
             var t = job.Timings.ToDictionary(kv => kv.Key, kv => kv.Value);
             double Get(string k) => t.TryGetValue(k, out var v) ? v : 0;
             output.WriteLine($"mesh: {job.Target.VertexCount} vertices, {job.Target.TriangleCount} triangles, {r.ComponentCount} pieces; {job.ShapeNames.Count} expressions ({3 * job.ShapeNames.Count} right-hand sides)");
@@ -125,12 +125,11 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
         }
 
         /// <summary>The published strategy: factor the same matrix again for each expression.</summary>
-        static double ReferencePerShapeFactorization(GenerateJob job, GenerateOptions options)
+        static double ReferencePerShapeFactorization(GenerateResult job, GenerateOptions options)
         {
-            var source = ObjMesh.Read(options.SourceNeutral, keepLayout: false);
+            var source = job.SourceNeutral;
             var target = job.Target;
-            var shapePaths = ShapePaths.Expand(options.SourceShapes).Where(p => !AtomicFile.SamePath(p, options.SourceNeutral) && !AtomicFile.SamePath(p, options.TargetNeutral)).ToList();
-            var shapes = shapePaths.Select(p => ObjMesh.Read(p, keepLayout: false).Positions).ToList();
+            var shapes = job.SourceShapes;
             var clock = Stopwatch.StartNew();
             double solveSeconds = 0;
             foreach (var shape in shapes)

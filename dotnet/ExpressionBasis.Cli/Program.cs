@@ -1,16 +1,34 @@
 using System;
+using System.Runtime.InteropServices;
+using System.Threading;
 using ExpressionBasis.Pipeline;
 
 namespace ExpressionBasis.Cli
 {
-    /// <summary>`expression-basis`: the core's command line, plus the benchmark.</summary>
+    /// <summary>`expression-basis`: the command line shared with Unity's batch mode, plus the
+    /// benchmark, with Ctrl-C and SIGTERM turned into a cancellation.</summary>
     public static class Program
     {
         public static int Main(string[] args)
         {
-            if (args.Length > 0 && args[0] == "bench")
-                return Bench.Run(new ArraySegment<string>(args, 1, args.Length - 1), Console.Out, Console.Error);
-            return CommandLine.Run(args, Console.Out, Console.Error);
+            using var cancel = new CancellationTokenSource();
+            int signalled = 0;
+            // The runtime's default for SIGINT/SIGTERM ends the process at once, leaving hidden
+            // temporary files behind; here a signal cancels the job, which removes its own
+            // temporaries and returns 130 (SIGINT) or 143 (SIGTERM), as a shell reports them.
+            void OnSignal(PosixSignalContext context, int code)
+            {
+                context.Cancel = true;
+                Interlocked.CompareExchange(ref signalled, code, 0);
+                cancel.Cancel();
+            }
+            using var sigint = PosixSignalRegistration.Create(PosixSignal.SIGINT, c => OnSignal(c, ExitCode.Cancelled));
+            using var sigterm = PosixSignalRegistration.Create(PosixSignal.SIGTERM, c => OnSignal(c, ExitCode.Terminated));
+            int result = args.Length > 0 && args[0] == "bench"
+                ? Bench.Run(new ArraySegment<string>(args, 1, args.Length - 1), Console.Out, Console.Error)
+                : CommandLine.Run(args, Console.Out, Console.Error, cancel.Token);
+            int signal = Volatile.Read(ref signalled);
+            return signal != 0 ? signal : result;
         }
     }
 }

@@ -3,22 +3,19 @@ using System.Collections.Generic;
 using System.IO;
 using System.Linq;
 using System.Threading;
-using ExpressionBasis.Correspondence;
 using ExpressionBasis.Pipeline;
 using UnityEditor;
-using UnityEngine;
 using Object = UnityEngine.Object;
 
 namespace ExpressionBasis.Unity.EditorTools
 {
     /// <summary>
-    /// Batch mode's Unity outputs: with <c>--unity-output Assets/Folder</c> the transfer goes
-    /// through the window's own <see cref="TransferRunner"/> and <see cref="OutputWriter"/>, so the
-    /// result is the same Mesh asset with one blendshape per expression (and, with
-    /// <c>--prefab</c>, the same prefab) that Generate makes. The other options are the command
-    /// line's (parsed by the core's <see cref="CommandLine.ParseGenerate"/>); <c>--out DIR</c>, when
-    /// given, also writes one OBJ per expression there. Existing assets are replaced only with
-    /// <c>--overwrite</c> (batch mode cannot ask).
+    /// Batch mode's Unity outputs: with <c>--unity-output Assets/Folder</c> the command line's own
+    /// request (<see cref="GenerateCommand.Request"/>: every generate option, --report, --gltf,
+    /// --preview, --map, --no-align, --pin-tolerance and --threads included) gets one more sink,
+    /// <see cref="UnityAssetSink"/>, which makes the window's Mesh asset with one blendshape per
+    /// expression (and, with <c>--prefab</c>, its prefab). <c>--out DIR</c> is optional here.
+    /// Existing assets are replaced only with <c>--overwrite</c> (batch mode cannot ask).
     /// </summary>
     public static class BatchUnityOutput
     {
@@ -29,8 +26,8 @@ namespace ExpressionBasis.Unity.EditorTools
   --prefab                   also write Assets/DIR/<target>_ExpressionBasis.prefab (a
                              SkinnedMeshRenderer with the mesh and an ExpressionBasisPlayer)
   --overwrite                replace those assets if they exist (otherwise: exit code 2)
-With --unity-output, --out is optional (one OBJ per expression when given); --report, --gltf,
---preview, --map, --no-align, --pin-tolerance and --threads are the command line's alone.";
+With --unity-output, --out is optional (one OBJ per expression when given); every other generate
+option works as on the command line.";
 
         public sealed class Options
         {
@@ -60,85 +57,52 @@ With --unity-output, --out is optional (one OBJ per expression when given); --re
             }
             if (!GenerateSettingsValidation.IsUnderAssets(o.UnityOutput))
                 throw new UsageException($"--unity-output '{o.UnityOutput}' must be a folder inside the project's Assets folder (for example Assets/ExpressionBasis)");
-            var g = o.Generate = CommandLine.ParseGenerate(rest);
-            if (g.SourceNeutral == null) throw new UsageException("--source-neutral is required");
-            if (g.SourceShapes.Count == 0) throw new UsageException("--source-shapes is required");
-            if (g.TargetNeutral == null) throw new UsageException("--target-neutral is required");
-            var unsupported = new List<string>();
-            if (g.ReportPath != null) unsupported.Add("--report");
-            if (g.GltfPath != null) unsupported.Add("--gltf");
-            if (g.PreviewPath != null) unsupported.Add("--preview");
-            if (g.MapPath != null) unsupported.Add("--map");
-            if (!g.Align) unsupported.Add("--no-align");
-            if (g.PinTolerance != new GenerateOptions().PinTolerance) unsupported.Add("--pin-tolerance");
-            if (g.Threads != 0) unsupported.Add("--threads");
-            if (unsupported.Count > 0)
-                throw new UsageException($"{string.Join(", ", unsupported)}: not with --unity-output (run without it for the command line's outputs)");
+            o.Generate = CommandLine.ParseGenerate(rest);
             return o;
         }
 
-        /// <summary>The window's request for these options (OBJ target, marker file, optional OBJs).</summary>
-        public static TransferRequest Request(Options o)
+        /// <summary>The job's request: the command line's for these options, the project's
+        /// correspondence cache, and the Unity asset sink after the file outputs.</summary>
+        public static GenerateRequest Request(Options o, out UnityAssetSink unity)
         {
-            var g = o.Generate;
-            var shapes = ShapePaths.Expand(g.SourceShapes);
-            var q = new TransferRequest
+            var q = GenerateCommand.Request(o.Generate);
+            // As the window: the correspondence is kept in the project's Library folder.
+            q.CorrespondenceCache = CorrespondenceCache.ForProject();
+            string targetName = Path.GetFileNameWithoutExtension(o.Generate.TargetNeutral);
+            var settings = new GenerateSettings
             {
-                SourceNeutralFile = Path.GetFullPath(g.SourceNeutral),
-                ShapeFiles = shapes.Select(Path.GetFullPath).ToList(),
-                ShapeNames = shapes.Select(ShapePaths.ShapeName).ToList(),
-                TargetObjFile = Path.GetFullPath(g.TargetNeutral),
-                TargetName = Path.GetFileNameWithoutExtension(g.TargetNeutral),
-                Markers = g.MarkersPath != null ? MarkerSet.Read(g.MarkersPath) : null,
-                MarkersName = g.MarkersPath ?? "correspondence markers",
-                Pin = g.Pin,
+                SourceNeutralPath = q.SourceNeutralFile,
+                TargetObjPath = q.TargetObjFile,
+                TargetName = targetName,
+                OutputFolder = o.UnityOutput.Replace('\\', '/').TrimEnd('/'),
+                Pin = q.Transfer.Pin,
+                CreatePrefab = o.Prefab,
+                AddToScene = false,
             };
-            var dup = new ShapeList(q.ShapeNames.Select(n => new ShapeEntry { Name = n }).ToList()).DuplicateNames();
-            if (dup.Count > 0) throw new InputException($"two source expressions are named '{dup[0]}': blendshape names must be unique");
-            if (g.OutputFolder != null)
-            {
-                foreach (var n in q.ShapeNames) q.ObjOutputFiles.Add(Path.GetFullPath(Path.Combine(g.OutputFolder, n + ".obj")));
-            }
+            unity = new UnityAssetSink(settings, OutputPlan.For(settings, q.ShapeNames));
+            // Before the report, which records the run: the report is an IRunRecordSink and goes last anyway.
+            q.Sinks.Add(unity);
             return q;
         }
 
-        public static GenerateSettings Settings(Options o, TransferRequest q) => new GenerateSettings
-        {
-            SourceNeutralPath = q.SourceNeutralFile,
-            TargetObjPath = q.TargetObjFile,
-            TargetName = q.TargetName,
-            OutputFolder = o.UnityOutput.Replace('\\', '/').TrimEnd('/'),
-            Pin = q.Pin,
-            CreatePrefab = o.Prefab,
-            AddToScene = false,
-        };
-
-        /// <summary>Runs the transfer and writes the assets; returns the exit code (the command
-        /// line's: 0 success, 2 usage, 3 bad input, 1 other). Nothing is written on an error
-        /// found before the solve, and no existing asset is replaced without --overwrite.</summary>
-        public static int Run(IReadOnlyList<string> generateArgs, TextWriter output, TextWriter err)
+        /// <summary>Runs the job and writes the assets; returns the exit code (the command line's:
+        /// 0 success, 2 usage, 3 bad input, 1 other). Nothing is written on an error found before
+        /// the solve, and no existing asset is replaced without --overwrite.</summary>
+        public static int Run(IReadOnlyList<string> generateArgs, TextWriter output, TextWriter err, CancellationToken cancel = default)
         {
             try
             {
                 var o = Parse(generateArgs);
-                var q = Request(o);
-                // As the window: the correspondence is kept in the project's Library folder.
-                q.CorrespondenceCache = CorrespondenceCache.ForProject();
-                var s = Settings(o, q);
-                var plan = OutputPlan.For(s, q.ShapeNames);
-                var conflicts = plan.Conflicts(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null);
+                var q = Request(o, out var unity);
+                var conflicts = unity.Plan.Conflicts(p => AssetDatabase.LoadAssetAtPath<Object>(p) != null);
                 if (conflicts.Count > 0 && !o.Overwrite)
                     throw new UsageException("these assets exist (pass --overwrite to replace them): " + string.Join(", ", conflicts));
-                string lastPhase = null;
-                var runner = new TransferRunner();
-                if (!o.Generate.Quiet)
-                    runner.Progress = (phase, f) => { if (phase != lastPhase) { lastPhase = phase; err.WriteLine(phase); } };
-                var outcome = runner.Run(q, CancellationToken.None);
-                var mesh = OutputWriter.BuildMesh(outcome, q.ShapeNames, q.TargetName + " Expression Basis");
-                OutputWriter.Save(mesh, s, plan);
-                output.WriteLine($"wrote {q.ShapeNames.Count} blendshapes to {plan.MeshAssetPath}");
-                if (plan.PrefabPath != null) output.WriteLine($"prefab: {plan.PrefabPath}");
-                if (q.ObjOutputFiles.Count > 0) output.WriteLine($"wrote {q.ObjOutputFiles.Count} expressions to {Path.GetFullPath(o.Generate.OutputFolder)}");
+                var job = new GenerateJob { Log = o.Generate.Quiet ? TextWriter.Null : err, Cancel = cancel };
+                var result = job.Run(q);
+                foreach (var w in result.Warnings) err.WriteLine("warning: " + w);
+                output.WriteLine($"wrote {q.ShapeNames.Count} blendshapes to {unity.Plan.MeshAssetPath}");
+                if (unity.Plan.PrefabPath != null) output.WriteLine($"prefab: {unity.Plan.PrefabPath}");
+                output.WriteLine(GenerateCommand.Summary(result, o.Generate.OutputFolder));
                 return ExitCode.Success;
             }
             catch (Exception e)

@@ -7,6 +7,7 @@ using System.Text;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.IO;
+using ExpressionBasis.Pipeline;
 
 namespace ExpressionBasis.Unity.EditorTools
 {
@@ -24,7 +25,7 @@ namespace ExpressionBasis.Unity.EditorTools
     /// Files are written whole (<see cref="AtomicFile"/>); a cache that cannot be written is
     /// skipped. Plain .NET, no engine: the folder is given, so tests use a temporary one.</para>
     /// </summary>
-    public sealed class CorrespondenceCache
+    public sealed class CorrespondenceCache : ICorrespondenceCache
     {
         /// <summary>Relative to the Unity project's root (the editor's working directory).</summary>
         public const string ProjectFolder = "Library/ExpressionBasis/Maps";
@@ -133,26 +134,15 @@ namespace ExpressionBasis.Unity.EditorTools
             return null;
         }
 
-        /// <summary>What <see cref="GetOrCompute"/> did.</summary>
-        public sealed class Use
-        {
-            /// <summary>True when the map came from the cache (the computation was not called).</summary>
-            public bool Reused;
-            /// <summary>The cache file read or written.</summary>
-            public string File;
-            /// <summary>Why a computed map could not be stored, or null.</summary>
-            public string StoreFailure;
-        }
-
         /// <summary>The cached map when there is one, else <paramref name="compute"/>'s, stored for
         /// next time. Exceptions of the computation (bad markers, cancellation) pass through and
         /// nothing is stored.</summary>
         public MeshCorrespondence GetOrCompute(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
                                                MarkerSet markers, CorrespondenceOptions options,
-                                               Func<MeshCorrespondence> compute, out Use use)
+                                               Func<MeshCorrespondence> compute, out CorrespondenceCacheUse use)
         {
             string key = Key(source, sourceTriangles, target, targetTriangles, markers, options);
-            use = new Use { File = PathOf(key) };
+            use = new CorrespondenceCacheUse { File = PathOf(key) };
             var cached = TryLoad(key, MeshFingerprint.Of(source.Length, sourceTriangles), MeshFingerprint.Of(target.Length, targetTriangles));
             if (cached != null) { use.Reused = true; return cached; }
             var c = compute();

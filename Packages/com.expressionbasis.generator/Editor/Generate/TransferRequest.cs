@@ -1,5 +1,6 @@
 using System.Collections.Generic;
 using ExpressionBasis.Correspondence;
+using ExpressionBasis.Solve;
 
 namespace ExpressionBasis.Unity.EditorTools
 {
@@ -20,10 +21,13 @@ namespace ExpressionBasis.Unity.EditorTools
         public MarkerSet Markers;
         /// <summary>Names the markers in messages (the asset's path).</summary>
         public string MarkersName = "correspondence markers";
-        public bool Pin = true;
+        /// <summary>Pinning, its tolerance, alignment and cores: the command line's options.</summary>
+        public TransferOptions Transfer = new TransferOptions();
         /// <summary>Where correspondences are kept between runs (the window's and batch mode's:
         /// the project's Library/ExpressionBasis/Maps); null computes every time.</summary>
         public CorrespondenceCache CorrespondenceCache;
+        /// <summary>Other outputs of the same job (glTF, report, …), written on the worker thread after the OBJs.</summary>
+        public List<ExpressionBasis.Pipeline.IResultSink> Sinks = new List<ExpressionBasis.Pipeline.IResultSink>();
         /// <summary>Full paths of the OBJ per expression to write, or empty.</summary>
         public List<string> ObjOutputFiles = new List<string>();
     }

@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.IO;
 using System.Linq;
+using ExpressionBasis.Solve;
 using UnityEditor;
 using UnityEngine;
 using Object = UnityEngine.Object;
@@ -20,6 +21,8 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] Object targetNeutral;
         [SerializeField] CorrespondenceMarkers markers;
         [SerializeField] bool pin = true;
+        [SerializeField] float pinTolerance = 1e-6f;
+        [SerializeField] bool align = true;
         [SerializeField] bool writeObjs;
         [SerializeField] bool createPrefab = true;
         [SerializeField] bool addToScene = true;
@@ -66,6 +69,10 @@ namespace ExpressionBasis.Unity.EditorTools
             EditorGUI.EndDisabledGroup();
             EditorGUILayout.EndHorizontal();
             pin = EditorGUILayout.Toggle("Pin still vertices", pin);
+            EditorGUI.BeginDisabledGroup(!pin);
+            pinTolerance = EditorGUILayout.FloatField("Pin tolerance (× diagonal)", pinTolerance);
+            EditorGUI.EndDisabledGroup();
+            align = EditorGUILayout.Toggle("Align source to target", align);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             bool skinned = TargetResolver.SkinnedRendererOf(targetNeutral) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(targetNeutral));
@@ -142,6 +149,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 HasMarkers = markers != null,
                 OutputFolder = outputFolder,
                 Pin = pin,
+                PinTolerance = pinTolerance,
+                Align = align,
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
                 AddToScene = addToScene,
@@ -186,7 +195,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 // A copy: the asset may change (or Undo) while the worker thread runs.
                 Markers = markers != null ? markers.ToMarkerSet() : null,
                 MarkersName = markers != null ? MarkersName(markers) : null,
-                Pin = s.Pin,
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
                 CorrespondenceCache = CorrespondenceCache.ForProject(),

@@ -19,6 +19,11 @@ namespace ExpressionBasis.Unity.EditorTools
         public List<string> MarkerProblems = new List<string>();
         public string OutputFolder = "Assets/ExpressionBasis";
         public bool Pin = true;
+        /// <summary>The command line's --pin-tolerance: a vertex is still when no expression moves it
+        /// more than this fraction of the source's bounding-box diagonal.</summary>
+        public double PinTolerance = 1e-6;
+        /// <summary>The command line's alignment (off: --no-align).</summary>
+        public bool Align = true;
         public bool WriteObjs;
         public bool CreatePrefab = true;
         public bool AddToScene = true;
@@ -58,6 +63,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 foreach (var m in s.MarkerProblems) p.Add("Correspondence markers: " + m);
             if (s.AssignToTarget && !s.TargetIsSkinned)
                 p.Add("Assign to the target's renderer needs a SkinnedMeshRenderer (or an object with one) as the target neutral.");
+            if (!(s.PinTolerance >= 0 && s.PinTolerance < 1))
+                p.Add("The pin tolerance must be at least 0 and below 1 (a fraction of the source's size; 1e-6 is the default).");
             if (!IsUnderAssets(s.OutputFolder))
                 p.Add("The output folder must be inside the project's Assets folder (for example Assets/ExpressionBasis).");
             return p;

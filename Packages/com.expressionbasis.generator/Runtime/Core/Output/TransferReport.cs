@@ -10,7 +10,7 @@ namespace ExpressionBasis.Output
     {
         public static string ToJson(TransferResult r, IReadOnlyList<string> names, IReadOnlyList<KeyValuePair<string, double>> timings,
                                     IReadOnlyDictionary<string, string> inputs, double targetDiagonal,
-                                    System.Action<JsonWriter> extra = null)
+                                    System.Action<JsonWriter> extra = null, IReadOnlyList<string> warnings = null)
         {
             var w = new JsonWriter();
             w.BeginObject();
@@ -31,6 +31,9 @@ namespace ExpressionBasis.Output
              .Property("targetDiagonal", targetDiagonal)
              .EndObject();
             extra?.Invoke(w);
+            w.Name("warnings").BeginArray();
+            if (warnings != null) foreach (var warning in warnings) w.String(warning);
+            w.EndArray();
             w.Name("shapes").BeginArray();
             for (int i = 0; i < names.Count; i++)
             {

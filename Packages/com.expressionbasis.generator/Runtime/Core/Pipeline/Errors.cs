@@ -9,6 +9,10 @@ namespace ExpressionBasis.Pipeline
         public const int Failure = 1;
         public const int Usage = 2;
         public const int BadInput = 3;
+        /// <summary>Cancelled (Ctrl-C: 128 + SIGINT, as shells report it).</summary>
+        public const int Cancelled = 130;
+        /// <summary>Stopped by SIGTERM (128 + 15).</summary>
+        public const int Terminated = 143;
     }
 
     /// <summary>The command line was wrong: exit code 2.</summary>

@@ -9,197 +9,223 @@ using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.IO;
 using ExpressionBasis.Meshes;
-using ExpressionBasis.Output;
 using ExpressionBasis.Solve;
 
 namespace ExpressionBasis.Pipeline
 {
-    /// <summary>The whole `generate` job: read meshes → correspondence → gradients → solve → write.</summary>
+    /// <summary>
+    /// The one job behind the command line, the Unity window and Unity's batch mode:
+    /// check → read meshes → correspondence → gradients and solve → sinks.
+    /// Every entry point fills a <see cref="GenerateRequest"/>; the checks (topology, vertex
+    /// counts, non-finite results, output collisions) and the progress exist only here.
+    /// </summary>
     public sealed class GenerateJob
     {
-        public GenerateOptions Options { get; }
+        /// <summary>Progress lines for a person (the command line's stderr, Unity's log).</summary>
         public TextWriter Log { get; set; } = TextWriter.Null;
+        /// <summary>Every phase and its fraction done (called from worker threads), for a progress bar.</summary>
+        public Action<string, double> Progress { get; set; }
         public CancellationToken Cancel { get; set; }
 
-        /// <summary>Wall-clock seconds of each phase of the last run.</summary>
-        public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
-        public TransferResult Result { get; private set; }
-        public List<string> ShapeNames { get; private set; }
-        public List<string> WrittenFiles { get; } = new List<string>();
-        public ObjMesh Target { get; private set; }
-        /// <summary>The correspondence used (different topologies), computed or loaded.</summary>
-        public MeshCorrespondence Correspondence { get; private set; }
-
-        /// <summary>Reads the markers and computes the correspondence, logging each round.</summary>
-        public static MeshCorrespondence ComputeCorrespondence(GenerateOptions o, ObjMesh source, ObjMesh target, TextWriter log, CancellationToken cancel)
+        public GenerateResult Run(GenerateRequest q)
         {
-            var markers = MarkerSet.Read(o.MarkersPath);
-            log.WriteLine($"correspondence from {markers.Pairs.Count} markers: deforming the source onto the target");
-            return MeshCorrespondence.Compute(source.Positions, source.Triangles, target.Positions, target.Triangles, markers, o.MarkersPath,
-                new CorrespondenceOptions { Align = o.Align }, round => log.WriteLine(
-                    FormattableString.Invariant($"  round w_C={round.ClosestPointWeight,-6} energy {round.Energy:G4} (smooth {round.Smoothness:G3}, identity {round.Identity:G3}, closest {round.ClosestPoint:G3}); distance to target mean {round.MeanDistance:E2}, max {round.MaxDistance:E2} × diagonal; {round.Seconds:F2} s")),
-                cancel);
+            var total = Stopwatch.StartNew();
+            var clock = Stopwatch.StartNew();
+            var r = new GenerateResult { Request = q };
+            CheckRequest(q);
+            GuardOutputs(q);
+
+            Read(q, r);
+            Mark(r, "read", clock);
+
+            Correspond(q, r);
+            Mark(r, "correspondence", clock);
+
+            Transfer(q, r);
+            clock.Restart();
+            Cancel.ThrowIfCancellationRequested();
+
+            // Past this point the run is not cancelled by the token: each output is written whole.
+            Report("writing", 0);
+            var records = q.Sinks.OfType<IRunRecordSink>().ToList();
+            foreach (var sink in q.Sinks.Where(s => !(s is IRunRecordSink))) Write(sink, r);
+            Mark(r, "write", clock, cancellable: false);
+            r.Timings.Add(new KeyValuePair<string, double>("total", total.Elapsed.TotalSeconds));
+            foreach (var sink in records) Write(sink, r);
+            Report("done", 1);
+            return r;
         }
 
-        public GenerateJob(GenerateOptions options) { Options = options; }
+        // ---- check ----------------------------------------------------------------------------
 
-        public void Run()
+        static void CheckRequest(GenerateRequest q)
         {
-            var o = Options;
-            var clock = Stopwatch.StartNew();
-            var total = Stopwatch.StartNew();
-            Check(o);
-            var shapePaths = ShapePaths.Expand(o.SourceShapes)
-                .Where(p => !AtomicFile.SamePath(p, o.SourceNeutral) && !AtomicFile.SamePath(p, o.TargetNeutral))
-                .ToList();
-            if (shapePaths.Count == 0) throw new UsageException("--source-shapes gives no expression besides the neutral meshes");
-            var names = shapePaths.Select(ShapePaths.ShapeName).ToList();
-            var duplicate = names.GroupBy(n => n, StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
+            if (q.SourceNeutralFile == null) throw new UsageException("--source-neutral is required");
+            if (q.TargetObjFile == null && q.TargetMesh == null) throw new UsageException("--target-neutral is required");
+            if (q.ShapeFiles.Count == 0) throw new UsageException("--source-shapes gives no expression besides the neutral meshes");
+            if (q.ShapeNames.Count != q.ShapeFiles.Count) throw new ArgumentException("one name per shape file", nameof(q));
+            if (q.MapFile != null && (q.MarkersFile != null || q.Markers != null)) throw new UsageException("give --markers or --map, not both");
+            foreach (var f in new[] { q.SourceNeutralFile, q.TargetObjFile, q.MarkersFile, q.MapFile }.Concat(q.ShapeFiles))
+            {
+                if (f == null) continue;
+                if (Directory.Exists(f)) throw new UsageException($"{f} is a folder, not a file");
+                if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
+            }
+            if (!(q.Transfer.PinTolerance >= 0 && q.Transfer.PinTolerance < 1)) throw new UsageException("--pin-tolerance must be in [0, 1)");
+            var duplicate = q.ShapeNames.GroupBy(n => n, StringComparer.OrdinalIgnoreCase).FirstOrDefault(g => g.Count() > 1);
             if (duplicate != null)
-                throw new UsageException($"two source shapes are named '{duplicate.Key}' (outputs are named by the file's stem): " +
-                                         string.Join(", ", shapePaths.Where(p => string.Equals(ShapePaths.ShapeName(p), duplicate.Key, StringComparison.OrdinalIgnoreCase))));
-            var outputs = names.Select(n => Path.Combine(o.OutputFolder, n + ".obj")).ToList();
-            var inputs = new List<string> { o.SourceNeutral, o.TargetNeutral };
-            inputs.AddRange(shapePaths);
-            if (o.MarkersPath != null) inputs.Add(o.MarkersPath);
-            if (o.MapPath != null) inputs.Add(o.MapPath);
-            if (File.Exists(o.OutputFolder)) throw new UsageException($"--out {o.OutputFolder} is a file; it must be a folder (created if missing)");
-            Directory.CreateDirectory(o.OutputFolder);
-            OutputGuard.Check(o.OutputFolder, outputs.Concat(new[] { o.ReportPath, o.GltfPath, o.PreviewPath }.Where(p => p != null)), inputs,
-                              message => new UsageException(message));
-            ShapeNames = names;
+                throw new UsageException($"two source shapes are named '{duplicate.Key}' (outputs and blendshapes are named by the file's stem): " +
+                                         string.Join(", ", q.ShapeFiles.Where((p, i) => string.Equals(q.ShapeNames[i], duplicate.Key, StringComparison.OrdinalIgnoreCase))));
+        }
 
-            // Read meshes (both cores: files parse independently).
-            Log.WriteLine($"reading {shapePaths.Count + 2} OBJ files");
-            var shapes = new Vec3[shapePaths.Count][]; // positions only: the neutral's faces serve every shape
-            ObjMesh sourceNeutral = null, target = null;
+        /// <summary>Before any work: no two outputs are one file, no output overwrites an input,
+        /// every output's folder can be made and written.</summary>
+        static void GuardOutputs(GenerateRequest q)
+        {
+            var inputs = new List<string> { q.SourceNeutralFile };
+            if (q.TargetObjFile != null) inputs.Add(q.TargetObjFile);
+            inputs.AddRange(q.ShapeFiles);
+            if (q.MarkersFile != null) inputs.Add(q.MarkersFile);
+            if (q.MapFile != null) inputs.Add(q.MapFile);
+            var outputs = new List<KeyValuePair<string, string>>();
+            foreach (var sink in q.Sinks)
+                foreach (var f in sink.Files) outputs.Add(new KeyValuePair<string, string>(sink.Name, f));
+            OutputGuard.CheckCollisions(outputs, message => new UsageException(message));
+            OutputGuard.Check(null, outputs.Select(o => o.Value), inputs, message => new UsageException(message));
+        }
+
+        // ---- read meshes ----------------------------------------------------------------------
+
+        /// <summary>Reads every mesh, on all cores (files parse independently).</summary>
+        void Read(GenerateRequest q, GenerateResult r)
+        {
+            Log.WriteLine($"reading {q.ShapeFiles.Count + (q.TargetObjFile != null ? 2 : 1)} OBJ files");
+            Report("reading", 0);
+            var shapes = new Vec3[q.ShapeFiles.Count][];
+            ObjMesh source = null, target = null;
             int read = 0;
-            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = o.Threads > 0 ? o.Threads : -1 };
-            Parallel.Invoke(parallel,
-                () => sourceNeutral = ObjMesh.Read(o.SourceNeutral, keepLayout: false),
-                () => target = ObjMesh.Read(o.TargetNeutral, keepLayout: true),
-                () => Parallel.For(0, shapePaths.Count, parallel, i =>
-                {
-                    shapes[i] = ObjMesh.Read(shapePaths[i], keepLayout: false).Positions;
-                    int r = Interlocked.Increment(ref read);
-                    if (r % 16 == 0) Log.WriteLine($"  read {r}/{shapePaths.Count} expressions");
-                }));
-            Target = target;
+            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = q.Transfer.Threads > 0 ? q.Transfer.Threads : -1 };
+            try
+            {
+                System.Threading.Tasks.Parallel.Invoke(parallel,
+                    () => source = ObjMesh.Read(q.SourceNeutralFile, keepLayout: false),
+                    () => { if (q.TargetObjFile != null) target = ObjMesh.Read(q.TargetObjFile, keepLayout: true); },
+                    () => System.Threading.Tasks.Parallel.For(0, q.ShapeFiles.Count, parallel, i =>
+                    {
+                        shapes[i] = ObjMesh.Read(q.ShapeFiles[i], keepLayout: false).Positions;
+                        int n = Interlocked.Increment(ref read);
+                        if (n % 16 == 0) Log.WriteLine($"  read {n}/{q.ShapeFiles.Count} expressions");
+                        Report("reading", (double)n / q.ShapeFiles.Count);
+                    }));
+            }
+            catch (AggregateException e)
+            {
+                // The first file that failed, with its own message (file and line), not a wrapper.
+                System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(e.Flatten().InnerExceptions[0]).Throw();
+            }
             for (int i = 0; i < shapes.Length; i++)
-                SourceShapeCheck.VertexCount(shapePaths[i], shapes[i].Length, o.SourceNeutral, sourceNeutral.VertexCount);
-            Mark("read", clock);
-
-            var input = new TransferInput
+                SourceShapeCheck.VertexCount(q.ShapeFiles[i], shapes[i].Length, q.SourceNeutralFile, source.VertexCount);
+            r.SourceNeutral = source;
+            r.SourceShapes = shapes;
+            if (target != null)
             {
-                SourceNeutral = sourceNeutral.Positions,
-                SourceTriangles = sourceNeutral.Triangles,
-                SourceShapes = shapes,
-                TargetNeutral = target.Positions,
-                TargetTriangles = target.Triangles,
-            };
-            if (o.MarkersPath != null || o.MapPath != null)
-            {
-                Correspondence = o.MapPath != null
-                    ? MapFile.Read(o.MapPath, MeshFingerprint.Of(sourceNeutral.VertexCount, sourceNeutral.Triangles), MeshFingerprint.Of(target.VertexCount, target.Triangles))
-                    : ComputeCorrespondence(o, sourceNeutral, target, Log, Cancel);
-                input.Through(Correspondence);
+                r.Target = target;
+                r.TargetIsFile = true;
+                r.TargetPositions = target.Positions;
+                r.TargetTriangles = target.Triangles;
             }
             else
             {
-                if (target.VertexCount != sourceNeutral.VertexCount)
-                    throw new InputException($"{o.TargetNeutral}: has {target.VertexCount} vertices but the source neutral {o.SourceNeutral} has {sourceNeutral.VertexCount}; meshes of different topology need a correspondence (--markers M.json or --map map.json)");
-                if (!target.Triangles.AsSpan().SequenceEqual(sourceNeutral.Triangles))
-                    throw new InputException($"{o.TargetNeutral}: has the source neutral's {target.VertexCount} vertices but other faces (first difference at line {FirstDifferentFaceLine(target, sourceNeutral)}); meshes of different topology need a correspondence (--markers M.json or --map map.json)");
-            }
-            Mark("correspondence", clock);
-
-            Log.WriteLine($"solving {shapes.Length} expressions on {target.VertexCount} vertices, {target.TriangleCount} triangles");
-            var options = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads };
-            int lastQuarter = 0;
-            var gate = new object();
-            Result = DeformationTransfer.Run(input, options, (phase, f) =>
-            {
-                lock (gate)
-                {
-                    if (f == 0) { Log.WriteLine($"  {phase}"); lastQuarter = 0; return; }
-                    int quarter = (int)(f * 4);
-                    if (quarter <= lastQuarter) return;
-                    lastQuarter = quarter;
-                    Log.WriteLine($"  {phase} {25 * quarter}%");
-                }
-            }, Cancel);
-            Timings.AddRange(Result.Timings);
-            var (degrees, axis) = Result.Alignment.AxisAngle();
-            Log.WriteLine(FormattableString.Invariant(
-                $"  alignment: scale {Result.Alignment.Scale:G6}, rotation {degrees:F2}° about ({axis.X:F3}, {axis.Y:F3}, {axis.Z:F3}), translation ({Result.Alignment.Translation.X:G4}, {Result.Alignment.Translation.Y:G4}, {Result.Alignment.Translation.Z:G4}); {Result.PinnedCount} vertices pinned, {Result.AnchorCount} anchors, {Result.FreeVertexCount} solved"));
-            clock.Restart();
-            foreach (var shape in Result.Shapes)
-                foreach (var p in shape)
-                    if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");
-
-            // Write: each output whole (temporary file, then rename).
-            Log.WriteLine($"writing {outputs.Count} OBJ files to {o.OutputFolder}");
-            Parallel.For(0, outputs.Count, parallel, i =>
-                AtomicFile.Write(outputs[i], w => MeshToString.Write(w, target, Result.Shapes[i])));
-            WrittenFiles.AddRange(outputs);
-            if (o.PreviewPath != null)
-            {
-                var rows = new List<ContactSheet.Row>
-                {
-                    new ContactSheet.Row { Label = "source", Triangles = sourceNeutral.Triangles, Colour = (150, 175, 205) },
-                    new ContactSheet.Row
-                    {
-                        Label = "target", Triangles = target.Triangles, Colour = (215, 175, 150),
-                        Forward = Result.Alignment.Rotation * new Vec3(0, 0, -1), Up = Result.Alignment.Rotation * new Vec3(0, 1, 0),
-                    },
-                };
-                rows[0].Frames.Add(sourceNeutral.Positions);
-                rows[0].Frames.AddRange(shapes);
-                rows[1].Frames.Add(target.Positions);
-                rows[1].Frames.AddRange(Result.Shapes);
-                var png = ContactSheet.Render(rows);
-                AtomicFile.WriteBytes(o.PreviewPath, png);
-                WrittenFiles.Add(o.PreviewPath);
-            }
-            if (o.GltfPath != null)
-            {
-                AtomicFile.WriteAllText(o.GltfPath, GltfWriter.Write(target, Result.Shapes, names));
-                WrittenFiles.Add(o.GltfPath);
-            }
-            Mark("write", clock);
-            Timings.Add(new KeyValuePair<string, double>("total", total.Elapsed.TotalSeconds));
-
-            if (o.ReportPath != null)
-            {
-                var inputNames = new Dictionary<string, string>
-                {
-                    ["sourceNeutral"] = o.SourceNeutral,
-                    ["targetNeutral"] = o.TargetNeutral,
-                    ["shapes"] = shapePaths.Count.ToString(System.Globalization.CultureInfo.InvariantCulture),
-                    ["pin"] = o.Pin ? "on" : "off",
-                    ["markers"] = o.MarkersPath,
-                    ["map"] = o.MapPath,
-                };
-                var correspondence = Correspondence;
-                AtomicFile.WriteAllText(o.ReportPath, TransferReport.ToJson(Result, names, Timings, inputNames, Bounds.Diagonal(target.Positions),
-                    correspondence == null ? (Action<Json.JsonWriter>)null : w =>
-                    {
-                        w.Name("correspondence").BeginObject()
-                         .Property("pairs", correspondence.Map.Count)
-                         .Property("propagatedTriangles", correspondence.PropagatedTriangles)
-                         .Name("rounds").BeginArray();
-                        foreach (var round in correspondence.Rounds) MapFile.Round(w, round);
-                        w.EndArray().EndObject();
-                    }));
-                WrittenFiles.Add(o.ReportPath);
+                r.TargetPositions = q.TargetMesh.Positions;
+                r.TargetTriangles = q.TargetMesh.Triangles;
             }
         }
 
-        void Mark(string phase, Stopwatch clock)
+        // ---- correspondence -------------------------------------------------------------------
+
+        /// <summary>Same topology: nothing to do (vertex i is vertex i). Otherwise the saved map, or
+        /// the correspondence from the markers (through the cache when there is one).</summary>
+        void Correspond(GenerateRequest q, GenerateResult r)
         {
-            Timings.Add(new KeyValuePair<string, double>(phase, clock.Elapsed.TotalSeconds));
-            clock.Restart();
-            Cancel.ThrowIfCancellationRequested();
+            var source = r.SourceNeutral;
+            if (q.MapFile != null)
+            {
+                r.Correspondence = MapFile.Read(q.MapFile, MeshFingerprint.Of(source.VertexCount, source.Triangles),
+                                                MeshFingerprint.Of(r.TargetPositions.Length, r.TargetTriangles));
+                r.CorrespondenceNote = $"Correspondence loaded from {q.MapFile}.";
+                return;
+            }
+            bool hasMarkers = q.Markers != null || q.MarkersFile != null;
+            bool sameTopology = r.TargetPositions.Length == source.VertexCount && r.TargetTriangles.AsSpan().SequenceEqual(source.Triangles);
+            if (sameTopology)
+            {
+                // Vertex i is vertex i: exact, and better than any fit the markers could give.
+                if (hasMarkers) Log.WriteLine("  the meshes share their topology: the markers are not needed and not used");
+                return;
+            }
+            if (!hasMarkers) throw new InputException(DifferentTopologyMessage(q, r));
+
+            var markers = q.Markers ?? MarkerSet.Read(q.MarkersFile);
+            var options = CorrespondenceOptionsOf(q);
+            Func<MeshCorrespondence> compute = () => CorrespondenceStep.Compute(source.Positions, source.Triangles, r.TargetPositions, r.TargetTriangles,
+                                                                              markers, q.MarkersLabel, options, Log, Progress, Cancel);
+            int n = markers.Pairs.Count;
+            if (q.CorrespondenceCache == null)
+            {
+                r.Correspondence = compute();
+                r.CorrespondenceNote = $"Correspondence computed from {n} markers (not cached).";
+                return;
+            }
+            Report("correspondence: looking in the cache", 0);
+            r.Correspondence = q.CorrespondenceCache.GetOrCompute(source.Positions, source.Triangles, r.TargetPositions, r.TargetTriangles,
+                                                                  markers, options, compute, out var use);
+            r.CacheUse = use;
+            if (use.Reused)
+            {
+                r.CorrespondenceNote = $"Correspondence reused from the cache ({use.File}): it was computed before for these meshes and {n} markers.";
+                Report("correspondence reused from the cache (same meshes and markers as before)", 1);
+            }
+            else if (use.StoreFailure == null)
+            {
+                r.CorrespondenceNote = $"Correspondence computed from {n} markers and cached ({use.File}): the next run with these meshes and markers reuses it.";
+                Report("correspondence computed and cached", 1);
+            }
+            else
+            {
+                r.CorrespondenceNote = $"Correspondence computed from {n} markers; it could not be cached ({use.StoreFailure}).";
+                Report("correspondence computed (not cached)", 1);
+            }
+            Log.WriteLine("  " + r.CorrespondenceNote);
+        }
+
+        /// <summary>The correspondence options of a request: its own, aligned as the transfer is.</summary>
+        public static CorrespondenceOptions CorrespondenceOptionsOf(GenerateRequest q)
+        {
+            var o = q.Correspondence ?? new CorrespondenceOptions();
+            return new CorrespondenceOptions
+            {
+                SmoothnessWeight = o.SmoothnessWeight,
+                IdentityWeight = o.IdentityWeight,
+                ClosestPointWeights = o.ClosestPointWeights,
+                MaxDistance = o.MaxDistance,
+                Align = q.Transfer.Align,
+            };
+        }
+
+        static string DifferentTopologyMessage(GenerateRequest q, GenerateResult r)
+        {
+            var source = r.SourceNeutral;
+            int targetCount = r.TargetPositions.Length;
+            string hint = q.TargetMesh?.TopologyHint;
+            string why;
+            if (targetCount != source.VertexCount)
+                why = $"has {targetCount} vertices but the source neutral {q.SourceNeutralFile} has {source.VertexCount}";
+            else if (r.TargetIsFile)
+                why = $"has the source neutral's {targetCount} vertices but other faces (first difference at line {FirstDifferentFaceLine(r.Target, source)})";
+            else
+                why = $"has the source neutral's {targetCount} vertices but other triangles";
+            return $"{q.TargetName}: {why}{(hint != null ? " (" + hint + ")" : "")}; correspondence markers are required for meshes of different topology " +
+                   "(--markers M.json or --map map.json on the command line, a Correspondence Markers asset in the Unity window)";
         }
 
         static int FirstDifferentFaceLine(ObjMesh a, ObjMesh b)
@@ -211,19 +237,63 @@ namespace ExpressionBasis.Pipeline
             return a.FaceLine[a.TriangleFace[Math.Max(0, Math.Min(n, a.TriangleCount - 1))]];
         }
 
-        static void Check(GenerateOptions o)
+        // ---- gradients and solve --------------------------------------------------------------
+
+        void Transfer(GenerateRequest q, GenerateResult r)
         {
-            if (o.SourceNeutral == null) throw new UsageException("--source-neutral is required");
-            if (o.SourceShapes.Count == 0) throw new UsageException("--source-shapes is required");
-            if (o.TargetNeutral == null) throw new UsageException("--target-neutral is required");
-            if (o.OutputFolder == null) throw new UsageException("--out is required");
-            foreach (var f in new[] { o.SourceNeutral, o.TargetNeutral, o.MarkersPath, o.MapPath })
+            var input = new TransferInput
             {
-                if (f == null) continue;
-                if (Directory.Exists(f)) throw new UsageException($"{f} is a folder, not a file");
-                if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
-            }
-            if (!(o.PinTolerance >= 0 && o.PinTolerance < 1)) throw new UsageException("--pin-tolerance must be in [0, 1)");
+                SourceNeutral = r.SourceNeutral.Positions,
+                SourceTriangles = r.SourceNeutral.Triangles,
+                SourceShapes = r.SourceShapes,
+                TargetNeutral = r.TargetPositions,
+                TargetTriangles = r.TargetTriangles,
+            }.Through(r.Correspondence);
+            Log.WriteLine($"solving {r.SourceShapes.Length} expressions on {r.TargetPositions.Length} vertices, {r.TargetTriangles.Length / 3} triangles");
+            int lastQuarter = 0;
+            var gate = new object();
+            r.Transfer = DeformationTransfer.Run(input, q.Transfer, (phase, f) =>
+            {
+                Report(phase, f);
+                lock (gate)
+                {
+                    if (f == 0) { Log.WriteLine($"  {phase}"); lastQuarter = 0; return; }
+                    int quarter = (int)(f * 4);
+                    if (quarter <= lastQuarter) return;
+                    lastQuarter = quarter;
+                    Log.WriteLine($"  {phase} {25 * quarter}%");
+                }
+            }, Cancel);
+            r.Timings.AddRange(r.Transfer.Timings);
+            var a = r.Transfer.Alignment;
+            var (degrees, axis) = a.AxisAngle();
+            Log.WriteLine(FormattableString.Invariant(
+                $"  alignment: scale {a.Scale:G6}, rotation {degrees:F2}° about ({axis.X:F3}, {axis.Y:F3}, {axis.Z:F3}), translation ({a.Translation.X:G4}, {a.Translation.Y:G4}, {a.Translation.Z:G4}); {r.Transfer.PinnedCount} vertices pinned, {r.Transfer.AnchorCount} anchors, {r.Transfer.FreeVertexCount} solved"));
+            foreach (var w in r.Warnings) Log.WriteLine("warning: " + w);
+            foreach (var shape in r.Transfer.Shapes)
+                foreach (var p in shape)
+                    if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");
         }
+
+        // ---- sinks ----------------------------------------------------------------------------
+
+        void Write(IResultSink sink, GenerateResult r)
+        {
+            sink.Write(r);
+            r.WrittenFiles.AddRange(sink.Files);
+        }
+
+        void Mark(GenerateResult r, string phase, Stopwatch clock, bool cancellable = true)
+        {
+            r.Timings.Add(new KeyValuePair<string, double>(phase, clock.Elapsed.TotalSeconds));
+            clock.Restart();
+            if (cancellable) Cancel.ThrowIfCancellationRequested();
+        }
+
+        void Report(string phase, double fraction) => Progress?.Invoke(phase, Math.Max(0, Math.Min(1, fraction)));
     }
+
+    /// <summary>A sink that records the run itself (the JSON report): written after every other
+    /// sink, so that its timings include writing and the total.</summary>
+    public interface IRunRecordSink : IResultSink { }
 }

@@ -161,9 +161,13 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
             Assert.That(err.ToString(), Does.Contain("--overwrite"));
             Assert.That(AssetDatabase.LoadAssetAtPath<Mesh>(folder + "/target_neutral_ExpressionBasis.asset"), Is.SameAs(mesh));
 
-            var gltf = args.Concat(new[] { "--gltf", "x.gltf" }).ToList();
-            Assert.That(BatchUnityOutput.Run(gltf, new StringWriter(), err = new StringWriter()), Is.EqualTo(ExitCode.Usage));
-            Assert.That(err.ToString(), Does.Contain("--gltf"));
+            // Every command-line option works in batch mode: the same job, with the Unity asset as one more sink.
+            var gltfPath = Path.Combine(_dir, "batch.gltf");
+            var reportPath = Path.Combine(_dir, "batch-report.json");
+            var all = args.Concat(new[] { "--gltf", gltfPath, "--report", reportPath, "--no-align", "--pin-tolerance", "1e-5", "--threads", "1", "--overwrite" }).ToList();
+            Assert.That(BatchUnityOutput.Run(all, new StringWriter(), err = new StringWriter()), Is.EqualTo(ExitCode.Success), err.ToString());
+            Assert.That(File.Exists(gltfPath) && File.Exists(reportPath), Is.True, "glTF and report written beside the asset");
+            Assert.That(File.ReadAllText(reportPath), Does.Contain("\"pin\": \"on\""));
             var outside = args.Select(a => a == folder ? "Library/x" : a).ToList();
             Assert.That(BatchUnityOutput.Run(outside, new StringWriter(), new StringWriter()), Is.EqualTo(ExitCode.Usage));
         }

@@ -64,8 +64,7 @@ namespace ExpressionBasis.Tests.Transfer
                     ReportPath = temp.File("report.json"),
                 };
                 options.SourceShapes.AddRange(ExpressionFiles(ict));
-                var job = new GenerateJob(options);
-                job.Run();
+                var job = new GenerateJob().Run(GenerateCommand.Request(options));
                 Assert.That(job.ShapeNames.Count, Is.EqualTo(57));
 
                 var neutral = ObjMesh.Read(options.SourceNeutral, keepLayout: false);
@@ -97,7 +96,7 @@ namespace ExpressionBasis.Tests.Transfer
                 TestContext.WriteLine(string.Join("\n", lines));
                 TestContext.WriteLine($"average mean deviation: {100 * average:F2}% of each shape's largest displacement");
                 Assert.That(average, Is.LessThan(0.02));
-                var pupil = job.ShapeNames.IndexOf("PupilDilate_L");
+                var pupil = job.ShapeNames.ToList().IndexOf("PupilDilate_L");
                 Assert.That(pupil, Is.GreaterThanOrEqualTo(0));
             }
         }

@@ -2,6 +2,8 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
+using System.Threading;
+using ExpressionBasis.Correspondence;
 using ExpressionBasis.IO;
 using ExpressionBasis.Meshes;
 using ExpressionBasis.Samples;
@@ -9,8 +11,9 @@ using ExpressionBasis.Samples;
 namespace ExpressionBasis.Pipeline
 {
     /// <summary>
-    /// The `expression-basis` command line, in the core so that the .NET program and Unity's
-    /// batch-mode entry point parse the same options and return the same exit codes.
+    /// The `expression-basis` command line. It lives in the editor-only ExpressionBasis.CommandLine
+    /// assembly, which the .NET program and Unity's batch-mode entry point share, so that both
+    /// parse the same options and return the same exit codes; no player build carries it.
     /// </summary>
     public static class CommandLine
     {
@@ -67,7 +70,7 @@ commands:
 `expression-basis <command> --help` describes a command.";
 
         /// <summary>Runs a command; returns its exit code. Progress goes to <paramref name="err"/>.</summary>
-        public static int Run(string[] args, TextWriter output, TextWriter err)
+        public static int Run(string[] args, TextWriter output, TextWriter err, CancellationToken cancel = default)
         {
             try
             {
@@ -81,10 +84,10 @@ commands:
                 {
                     case "generate":
                         if (rest.Count == 1 && IsHelp(rest[0])) { output.WriteLine(GenerateUsage); return ExitCode.Success; }
-                        return rest.Count == 0 ? GenerateSample(output, err) : Generate(ParseGenerate(rest), output, err);
+                        return rest.Count == 0 ? GenerateSample(output, err, cancel) : Generate(ParseGenerate(rest), output, err, cancel);
                     case "correspond":
                         if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(CorrespondUsage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
-                        return Correspond(rest, output, err);
+                        return Correspond(rest, output, err, cancel);
                     default:
                         throw new UsageException($"unknown command '{args[0]}'\n\n{MainUsage}");
                 }
@@ -115,7 +118,7 @@ commands:
                     return ExitCode.BadInput;
                 case OperationCanceledException _:
                     err.WriteLine("cancelled: nothing half-written was left behind");
-                    return ExitCode.Failure;
+                    return ExitCode.Cancelled;
                 default:
                     err.WriteLine("error: " + e.Message);
                     return ExitCode.Failure;
@@ -124,17 +127,20 @@ commands:
 
         static bool IsHelp(string a) => a == "--help" || a == "-h" || a == "help";
 
-        public static int Generate(GenerateOptions options, TextWriter output, TextWriter err)
+        public static int Generate(GenerateOptions options, TextWriter output, TextWriter err, CancellationToken cancel = default)
         {
-            var job = new GenerateJob(options) { Log = options.Quiet ? TextWriter.Null : err };
-            job.Run();
-            output.WriteLine($"wrote {job.ShapeNames.Count} expressions to {Path.GetFullPath(options.OutputFolder)}");
+            if (options.OutputFolder == null) throw new UsageException("--out is required");
+            var request = GenerateCommand.Request(options);
+            var job = new GenerateJob { Log = options.Quiet ? TextWriter.Null : err, Cancel = cancel };
+            var result = job.Run(request);
+            foreach (var w in result.Warnings) err.WriteLine("warning: " + w);
+            output.WriteLine(GenerateCommand.Summary(result, options.OutputFolder));
             if (options.ReportPath != null) output.WriteLine($"report: {Path.GetFullPath(options.ReportPath)}");
             return ExitCode.Success;
         }
 
         /// <summary>`generate` with no arguments: write the procedural sample, then transfer it.</summary>
-        static int GenerateSample(TextWriter output, TextWriter err)
+        static int GenerateSample(TextWriter output, TextWriter err, CancellationToken cancel)
         {
             var root = Path.GetFullPath("expression-basis-sample");
             err.WriteLine($"no arguments: running on the built-in procedural sample in {root}");
@@ -150,7 +156,7 @@ commands:
                 PreviewPath = Path.Combine(root, "contact_sheet.png"),
             };
             options.SourceShapes.Add(Path.Combine(input, "source_expressions"));
-            int code = Generate(options, output, err);
+            int code = Generate(options, output, err, cancel);
             output.WriteLine($"sample inputs: {input}");
             output.WriteLine($"glTF with morph targets: {options.GltfPath}");
             output.WriteLine($"contact sheet: {options.PreviewPath}");
@@ -171,7 +177,7 @@ commands:
             AtomicFile.WriteAllText(Path.Combine(folder, "target_neutral.obj"), MeshToString.Write(target, target.Positions));
         }
 
-        static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err)
+        static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err, CancellationToken cancel)
         {
             string source = null, target = null, markers = null, outPath = null, report = null;
             bool quiet = false, align = true;
@@ -196,13 +202,17 @@ commands:
                 if (Directory.Exists(f)) throw new UsageException($"{f} is a folder, not a file");
                 if (!File.Exists(f)) throw new UsageException($"{f}: no such file");
             }
+            var outputs = new List<KeyValuePair<string, string>> { new KeyValuePair<string, string>("--out", outPath) };
+            if (report != null) outputs.Add(new KeyValuePair<string, string>("--report", report));
+            OutputGuard.CheckCollisions(outputs, message => new UsageException(message));
             OutputGuard.Check(null, report != null ? new[] { outPath, report } : new[] { outPath }, new[] { source, target, markers },
                               message => new UsageException(message));
             var log = quiet ? TextWriter.Null : err;
             var clock = System.Diagnostics.Stopwatch.StartNew();
             var s = ObjMesh.Read(source, keepLayout: false);
             var t = ObjMesh.Read(target, keepLayout: false);
-            var c = GenerateJob.ComputeCorrespondence(new GenerateOptions { MarkersPath = markers, Align = align }, s, t, log, default);
+            var c = CorrespondenceStep.Compute(s.Positions, s.Triangles, t.Positions, t.Triangles, MarkerSet.Read(markers), markers,
+                                               new CorrespondenceOptions { Align = align }, log, null, cancel);
             AtomicFile.WriteAllText(outPath, Correspondence.MapFile.ToJson(c));
             if (report != null)
             {

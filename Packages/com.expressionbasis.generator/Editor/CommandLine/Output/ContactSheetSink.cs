@@ -1,0 +1,36 @@
+using System.Collections.Generic;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.IO;
+using ExpressionBasis.Pipeline;
+
+namespace ExpressionBasis.Output
+{
+    /// <summary>`--preview`: the contact sheet, the source's neutral and expressions above the
+    /// target's, the target seen from the front of the aligned source.</summary>
+    public sealed class ContactSheetSink : IResultSink
+    {
+        readonly string _path;
+        public ContactSheetSink(string path) { _path = path; }
+        public string Name => "--preview";
+        public IEnumerable<string> Files { get { yield return _path; } }
+
+        public void Write(GenerateResult r)
+        {
+            var rotation = r.Transfer.Alignment.Rotation;
+            var rows = new List<ContactSheet.Row>
+            {
+                new ContactSheet.Row { Label = "source", Triangles = r.SourceNeutral.Triangles, Colour = (150, 175, 205) },
+                new ContactSheet.Row
+                {
+                    Label = "target", Triangles = r.TargetTriangles, Colour = (215, 175, 150),
+                    Forward = rotation * new Vec3(0, 0, -1), Up = rotation * new Vec3(0, 1, 0),
+                },
+            };
+            rows[0].Frames.Add(r.SourceNeutral.Positions);
+            rows[0].Frames.AddRange(r.SourceShapes);
+            rows[1].Frames.Add(r.TargetPositions);
+            rows[1].Frames.AddRange(r.Transfer.Shapes);
+            AtomicFile.WriteBytes(_path, ContactSheet.Render(rows));
+        }
+    }
+}

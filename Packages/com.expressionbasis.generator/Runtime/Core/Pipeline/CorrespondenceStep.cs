@@ -1,0 +1,34 @@
+using System;
+using System.IO;
+using System.Threading;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Pipeline
+{
+    /// <summary>The correspondence from markers with its progress, in one place for
+    /// <c>generate</c>, <c>correspond</c>, the Unity window and batch mode: each round is a log
+    /// line (energies and fit) and a progress fraction.</summary>
+    public static class CorrespondenceStep
+    {
+        public static MeshCorrespondence Compute(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
+                                                 MarkerSet markers, string markersName, CorrespondenceOptions options,
+                                                 TextWriter log, Action<string, double> progress, CancellationToken cancel)
+        {
+            log ??= TextWriter.Null;
+            int rounds = 1 + (options.ClosestPointWeights?.Length ?? 0), done = 0;
+            string start = $"correspondence from {markers.Pairs.Count} markers: deforming the source onto the target";
+            log.WriteLine(start);
+            progress?.Invoke(start, 0);
+            return MeshCorrespondence.Compute(source, sourceTriangles, target, targetTriangles, markers, markersName, options, round =>
+            {
+                done++;
+                log.WriteLine(FormattableString.Invariant(
+                    $"  round w_C={round.ClosestPointWeight,-6} energy {round.Energy:G4} (smooth {round.Smoothness:G3}, identity {round.Identity:G3}, closest {round.ClosestPoint:G3}); distance to target mean {round.MeanDistance:E2}, max {round.MaxDistance:E2} × diagonal; {round.Seconds:F2} s"));
+                progress?.Invoke(FormattableString.Invariant(
+                    $"correspondence: round {done}/{rounds} done (distance to target: mean {round.MeanDistance:P2}, max {round.MaxDistance:P2} of the diagonal)"),
+                    (double)done / rounds);
+            }, cancel);
+        }
+    }
+}
