@@ -45,7 +45,8 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --quiet                  no progress on stderr
 
 With no arguments, runs on the project's own procedural sample and says where it wrote it.
-Exit codes: 0 success, 2 usage error, 3 bad input, 1 anything else.";
+Exit codes: 0 success, 2 usage error, 3 bad input, 130 interrupted (Ctrl-C), 143 terminated
+(SIGTERM), 1 anything else.";
 
         public const string CorrespondUsage =
 @"usage: expression-basis correspond --source-neutral S.obj --target-neutral T.obj --markers M.json --out map.json
