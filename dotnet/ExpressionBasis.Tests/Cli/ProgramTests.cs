@@ -9,7 +9,7 @@ namespace ExpressionBasis.Tests.Cli
     [NonParallelizable]
     public class ProgramTests
     {
-        static int Main(out string stdout, out string stderr, params string[] args)
+        static int Run(out string stdout, out string stderr, params string[] args)
         {
             var o = Console.Out;
             var e = Console.Error;
@@ -30,26 +30,26 @@ namespace ExpressionBasis.Tests.Cli
         [Test]
         public void HelpForEveryCommand()
         {
-            Assert.That(Main(out var main, out _, "--help"), Is.EqualTo(0));
+            Assert.That(Run(out var main, out _, "--help"), Is.EqualTo(0));
             Assert.That(main, Does.Contain("generate").And.Contain("correspond").And.Contain("bench"));
-            Assert.That(Main(out var gen, out _, "generate", "--help"), Is.EqualTo(0));
+            Assert.That(Run(out var gen, out _, "generate", "--help"), Is.EqualTo(0));
             Assert.That(gen, Does.Contain("--target-neutral"));
-            Assert.That(Main(out var cor, out _, "correspond", "--help"), Is.EqualTo(0));
+            Assert.That(Run(out var cor, out _, "correspond", "--help"), Is.EqualTo(0));
             Assert.That(cor, Does.Contain("--markers"));
-            Assert.That(Main(out var bench, out _, "bench", "--help"), Is.EqualTo(0));
+            Assert.That(Run(out var bench, out _, "bench", "--help"), Is.EqualTo(0));
             Assert.That(bench, Does.Contain("--ict"));
         }
 
         [Test]
         public void NoCommandIsAUsageError()
         {
-            Assert.That(Main(out _, out _), Is.EqualTo(ExitCode.Usage));
+            Assert.That(Run(out _, out _), Is.EqualTo(ExitCode.Usage));
         }
 
         [Test]
         public void BenchOnAMissingIctFolderIsAUsageError()
         {
-            Assert.That(Main(out _, out var err, "bench", "--ict", "/nonexistent-ict"), Is.EqualTo(ExitCode.Usage));
+            Assert.That(Run(out _, out var err, "bench", "--ict", "/nonexistent-ict"), Is.EqualTo(ExitCode.Usage));
             Assert.That(err, Does.Contain("generic_neutral_mesh.obj"));
         }
 
@@ -60,7 +60,7 @@ namespace ExpressionBasis.Tests.Cli
             {
                 var input = temp.File("in");
                 Pipeline.CommandLine.WriteSample(input);
-                int code = Main(out var output, out var err, "bench", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
+                int code = Run(out var output, out var err, "bench", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
                     "--source-shapes", Path.Combine(input, "source_expressions"), "--target-neutral", Path.Combine(input, "target_neutral.obj"),
                     "--out", temp.File("out"));
                 Assert.That(code, Is.EqualTo(0), err);
