@@ -15,15 +15,9 @@ namespace ExpressionBasis.Tests.Repository
     /// </summary>
     public class PackageLayoutTests
     {
-        static string Root()
-        {
-            for (var dir = new DirectoryInfo(TestContext.CurrentContext.TestDirectory); dir != null; dir = dir.Parent)
-                if (File.Exists(Path.Combine(dir.FullName, "ExpressionBasis.sln"))) return dir.FullName;
-            Assert.Ignore("repository root not found above the test folder");
-            return null;
-        }
+        static string Root() => RepositoryPaths.Root;
 
-        static string Package => Path.Combine(Root(), "Packages", "com.expressionbasis.generator");
+        static string Package => RepositoryPaths.Package;
 
         /// <summary>Files and folders Unity imports: everything except names ending in ~ (and what is in them) and dot-files.</summary>
         static IEnumerable<string> Assets(string folder)
