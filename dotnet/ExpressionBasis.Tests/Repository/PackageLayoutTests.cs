@@ -97,12 +97,28 @@ namespace ExpressionBasis.Tests.Repository
         public void ShippedCSparseIsTheNuGetBuild()
         {
             // Runtime/Plugins/CSparse.dll must be the unmodified netstandard2.0 build of the version
-            // the .NET projects use (LGPL-2.1: shipped unmodified, named in Third Party Notices).
+            // the .NET projects use (LGPL-2.1: shipped unmodified, named in Third Party Notices):
+            // the same name and version, and the same bytes as the restored NuGet package's DLL.
             var shipped = Path.Combine(Package, "Runtime", "Plugins", "CSparse.dll");
             var used = typeof(CSparse.Double.Factorization.SparseCholesky).Assembly.GetName().Version;
             var name = System.Reflection.AssemblyName.GetAssemblyName(shipped);
             Assert.That(name.Name, Is.EqualTo("CSparse"));
             Assert.That(name.Version, Is.EqualTo(used));
+
+            var folder = typeof(PackageLayoutTests).Assembly.GetCustomAttributes(typeof(System.Reflection.AssemblyMetadataAttribute), false)
+                .Cast<System.Reflection.AssemblyMetadataAttribute>()
+                .SingleOrDefault(a => a.Key == "CSparsePackageFolder")?.Value;
+            Assert.That(folder, Is.Not.Null.And.Not.Empty, "the test project's build did not record $(PkgCSparse)");
+            var nuget = Path.Combine(folder, "lib", "netstandard2.0", "CSparse.dll");
+            Assert.That(File.Exists(nuget), Is.True, nuget);
+            Assert.That(Sha256(shipped), Is.EqualTo(Sha256(nuget)), $"{shipped} differs from {nuget}");
+        }
+
+        static string Sha256(string file)
+        {
+            using (var sha = System.Security.Cryptography.SHA256.Create())
+            using (var stream = File.OpenRead(file))
+                return BitConverter.ToString(sha.ComputeHash(stream)).Replace("-", "").ToLowerInvariant();
         }
     }
 }
