@@ -114,6 +114,63 @@ namespace ExpressionBasis.Tests.Repository
             Assert.That(Sha256(shipped), Is.EqualTo(Sha256(nuget)), $"{shipped} differs from {nuget}");
         }
 
+        [Test]
+        public void ShippedCSparseCarriesItsLicenceAndSource()
+        {
+            // LGPL-2.1 §1/§4: the licence's text goes with the library, and so does where its
+            // source is. The text is the LICENSE file of CSparse.NET at v4.3.0, unchanged.
+            var plugins = Path.Combine(Package, "Runtime", "Plugins");
+            var licence = Path.Combine(plugins, "CSparse.LICENSE.txt");
+            Assert.That(File.Exists(licence), Is.True, licence);
+            var text = File.ReadAllText(licence);
+            Assert.That(text, Does.StartWith("                  GNU LESSER GENERAL PUBLIC LICENSE\n                       Version 2.1, February 1999"));
+            Assert.That(Sha256(licence), Is.EqualTo("5525fbd0911b8dcbdc6f0c081ac27fd55b75d6d261c62fa05b9bdc0b72b481f6"),
+                "the LGPL-2.1 text as CSparse.NET ships it, byte for byte");
+
+            // The DLL names the commit it was built from (SourceLink's informational version); the notices must name the same.
+            var product = System.Diagnostics.FileVersionInfo.GetVersionInfo(Path.Combine(plugins, "CSparse.dll")).ProductVersion;
+            var commit = Regex.Match(product ?? "", @"^\d+\.\d+\.\d+\+([0-9a-f]{40})$");
+            Assert.That(commit.Success, Is.True, $"informational version '{product}'");
+            var notices = File.ReadAllText(Path.Combine(Package, "Third Party Notices.md"));
+            Assert.That(notices, Does.Contain("https://github.com/wo80/CSparse.NET").And.Contain(commit.Groups[1].Value)
+                .And.Contain("Runtime/Plugins/CSparse.LICENSE.txt"));
+            Assert.That(notices, Does.Contain("Copyright (c) 2002-2022 Math.NET"), "Math.NET Numerics' MIT notice");
+
+            // package.json's licence is an SPDX expression covering both, not MIT alone.
+            var json = File.ReadAllText(Path.Combine(Package, "package.json"));
+            var license = Regex.Match(json, @"""license""\s*:\s*""([^""]*)""");
+            Assert.That(license.Success, Is.True, "package.json has a license");
+            Assert.That(license.Groups[1].Value, Is.EqualTo("MIT AND LGPL-2.1-only"));
+        }
+
+        [Test]
+        public void ShippedCSparseIsEditorOnly()
+        {
+            // The core (and so CSparse) runs in the Editor only: the DLL must never be copied into
+            // a player. In the PluginImporter's platformData, "Any Platform" is off, the Editor on
+            // and every other platform off; the "Any" exclusions keep players out even if someone
+            // turns "Any Platform" back on.
+            var meta = File.ReadAllText(Path.Combine(Package, "Runtime", "Plugins", "CSparse.dll.meta")).Replace("\r\n", "\n");
+            Assert.That(meta, Does.Contain("\nPluginImporter:\n"));
+            var data = meta.Substring(meta.IndexOf("  platformData:\n", StringComparison.Ordinal));
+            data = data.Substring(0, data.IndexOf("\n  userData:", StringComparison.Ordinal));
+            var entries = Regex.Matches(data, @"  - first:\n      (?<key>[^\n]*)\n    second:\n      enabled: (?<enabled>[01])\n      settings:(?<settings> \{\}|(\n        [^\n]*)+)")
+                .Cast<Match>()
+                .ToDictionary(m => m.Groups["key"].Value.Trim(), m => (enabled: m.Groups["enabled"].Value == "1", settings: m.Groups["settings"].Value));
+            Assert.That(Regex.Matches(data, "  - first:").Count, Is.EqualTo(entries.Count), "every platformData entry parsed");
+            Assert.That(entries.ContainsKey("Any:") && !entries["Any:"].enabled, Is.True, "Any Platform disabled");
+            Assert.That(entries.ContainsKey("Editor: Editor") && entries["Editor: Editor"].enabled, Is.True, "Editor enabled");
+            var players = entries.Where(e => e.Key != "Editor: Editor" && e.Value.enabled).Select(e => e.Key).ToList();
+            Assert.That(players, Is.Empty, "platforms other than the Editor that include the DLL");
+            if (entries.TryGetValue(": Any", out var any))
+            {
+                var excludes = Regex.Matches(any.settings, @"Exclude (?<platform>[^:]+): (?<value>[01])").Cast<Match>()
+                    .ToDictionary(m => m.Groups["platform"].Value, m => m.Groups["value"].Value == "1");
+                Assert.That(excludes.TryGetValue("Editor", out var editor) && !editor, Is.True, "the Editor is not excluded");
+                Assert.That(excludes.Where(e => e.Key != "Editor" && !e.Value).Select(e => e.Key), Is.Empty, "players not excluded");
+            }
+        }
+
         static string Sha256(string file)
         {
             using (var sha = System.Security.Cryptography.SHA256.Create())
