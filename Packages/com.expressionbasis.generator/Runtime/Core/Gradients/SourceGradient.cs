@@ -31,7 +31,8 @@ namespace ExpressionBasis.Gradients
     {
         public int[] Triangles { get; }
         public Mat3[] InverseNeutralFrame { get; }
-        /// <summary>False for triangles degenerate in the source neutral: they have no gradient.</summary>
+        /// <summary>False for triangles degenerate in the source neutral (zero area, or too thin:
+        /// <see cref="Degeneracy"/>): they have no gradient.</summary>
         public bool[] Valid { get; }
         public int DegenerateCount { get; }
 

@@ -13,7 +13,8 @@ namespace ExpressionBasis.Gradients
         /// <summary>g vectors, three per triangle: G[3 j + k] for the triangle's k-th vertex.</summary>
         public Vec3[] G { get; }
         public int[] Triangles { get; }
-        /// <summary>False for triangles degenerate in the target neutral; they leave the sum.</summary>
+        /// <summary>False for triangles degenerate in the target neutral (zero area, or too thin:
+        /// <see cref="Degeneracy"/>); they leave the sum.</summary>
         public bool[] Valid { get; }
         public int DegenerateCount { get; }
         public int VertexCount { get; }

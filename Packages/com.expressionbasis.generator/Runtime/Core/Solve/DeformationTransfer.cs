@@ -63,25 +63,23 @@ namespace ExpressionBasis.Solve
             var frames = new SourceFrames(source, input.SourceTriangles, sourceDiagonal);
             result.DegenerateTargetTriangles = op.DegenerateCount;
             result.DegenerateSourceTriangles = frames.DegenerateCount;
-            var usedPair = new bool[map.Count];
+            // Each pair's weight in the sum (area, so that thin triangles count for little); 0 leaves it out.
+            var weight = PairWeights.Compute(map, op.Valid, frames.Valid, target, input.TargetTriangles, alignedSource, input.SourceTriangles);
             var usedTriangle = new bool[op.Valid.Length];
             for (int p = 0; p < map.Count; p++)
-            {
-                usedPair[p] = op.Valid[map.Target[p]] && frames.Valid[map.Source[p]] && map.Weight[p] > 0;
-                if (usedPair[p]) usedTriangle[map.Target[p]] = true;
-            }
+                if (weight[p] > 0) usedTriangle[map.Target[p]] = true;
 
             // Which target vertices are held: still ones (pinning) and one anchor per piece.
             var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal)) : null;
             var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
             var localDeformation = LocalDeformations(fixedVertices.Moving, input.TargetTriangles, alignedSource,
-                                                     input.DeformedSource ?? target, input.SourceTriangles, map, usedPair);
+                                                     input.DeformedSource ?? target, input.SourceTriangles, map, weight);
             result.PinnedCount = fixedVertices.PinnedCount;
             result.AnchorCount = fixedVertices.AnchorCount;
             result.IsolatedCount = fixedVertices.IsolatedCount;
             result.ComponentCount = fixedVertices.ComponentCount;
 
-            var normal = new NormalEquations(op, map, usedPair, fixedVertices);
+            var normal = new NormalEquations(op, map, weight, fixedVertices);
             result.FreeVertexCount = normal.FreeCount;
             Phase("gradient operator");
 
@@ -105,7 +103,7 @@ namespace ExpressionBasis.Solve
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
-                normal.AccumulateRightHandSide(op, map, usedPair, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
+                normal.AccumulateRightHandSide(op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;
@@ -129,7 +127,7 @@ namespace ExpressionBasis.Solve
                     if (c >= 0) x[v] = new Vec3(columns[3 * e][c], columns[3 * e + 1][c], columns[3 * e + 2][c]);
                 }
                 result.Shapes[e] = x;
-                result.Statistics[e] = Measure(x, target, op, map, usedPair, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
+                result.Statistics[e] = Measure(x, target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });
             Phase("measure");
             return result;
@@ -186,7 +184,7 @@ namespace ExpressionBasis.Solve
         /// correspondence's fit, so that triangles of other sizes do not read as a scale.)
         /// </summary>
         static Mat3[] LocalDeformations(int[] moving, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
-                                        int[] sourceTriangles, TriangleMap map, bool[] usedPair)
+                                        int[] sourceTriangles, TriangleMap map, double[] weight)
         {
             var result = new Mat3[moving.Length];
             if (moving.Length == 0) return result;
@@ -196,7 +194,7 @@ namespace ExpressionBasis.Solve
             var count = new int[moving.Length];
             for (int p = 0; p < map.Count; p++)
             {
-                if (!usedPair[p]) continue;
+                if (!(weight[p] > 0)) continue;
                 int t = map.Target[p], s = map.Source[p];
                 for (int k = 0; k < 3; k++)
                 {
@@ -211,7 +209,7 @@ namespace ExpressionBasis.Solve
             return result;
         }
 
-        static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, bool[] usedPair,
+        static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, double[] weight,
                                        Func<int, Mat3> sourceGradient)
         {
             double max = 0, sum = 0;
@@ -224,12 +222,13 @@ namespace ExpressionBasis.Solve
             double residual = 0, change = 0;
             for (int p = 0; p < map.Count; p++)
             {
-                if (!usedPair[p]) continue;
+                double w = weight[p];
+                if (!(w > 0)) continue;
                 int t = map.Target[p];
                 var projection = op.Apply(t, target); // P_t = W W⁺: the target plane's projection
                 var wanted = sourceGradient(map.Source[p]) * projection;
-                residual += map.Weight[p] * (op.Apply(t, x) - wanted).FrobeniusSquared;
-                change += map.Weight[p] * (wanted - projection).FrobeniusSquared;
+                residual += w * (op.Apply(t, x) - wanted).FrobeniusSquared;
+                change += w * (wanted - projection).FrobeniusSquared;
             }
             return new ShapeStatistics
             {

@@ -8,7 +8,8 @@ namespace ExpressionBasis.Solve
 {
     /// <summary>
     /// Equations (9)/(10) as normal equations over the free vertices: (Gᵀ G)_ff x_f = G_fᵀ b − (Gᵀ G)_fp x_p.
-    /// Built per triangle pair from the local 3×3 block K_kl = w gₖ·gₗ, never forming G itself.
+    /// Built per triangle pair from the local 3×3 block K_kl = w gₖ·gₗ, never forming G itself, with w
+    /// the pair's weight (<see cref="PairWeights"/>; a pair of weight 0 is left out).
     /// The matrix depends on the target neutral, M and the fixed set only, never on the expression.
     /// </summary>
     public sealed class NormalEquations
@@ -20,7 +21,7 @@ namespace ExpressionBasis.Solve
         /// null when no vertex is free.</summary>
         public CompressedColumnStorage<double> Matrix { get; }
 
-        public NormalEquations(TargetGradientOperator op, TriangleMap map, bool[] usedPair, FixedVertices fixedVertices)
+        public NormalEquations(TargetGradientOperator op, TriangleMap map, double[] weight, FixedVertices fixedVertices)
         {
             int n = op.VertexCount;
             Column = new int[n];
@@ -28,14 +29,14 @@ namespace ExpressionBasis.Solve
             for (int v = 0; v < n; v++) Column[v] = fixedVertices.IsFixed(v) ? -1 : free++;
             FreeCount = free;
             int pairs = 0;
-            for (int p = 0; p < map.Count; p++) if (usedPair[p]) pairs++;
+            for (int p = 0; p < map.Count; p++) if (weight[p] > 0) pairs++;
             var coo = new CoordinateStorage<double>(free, free, 6 * pairs + free);
             var tri = op.Triangles;
             for (int p = 0; p < map.Count; p++)
             {
-                if (!usedPair[p]) continue;
+                double w = weight[p];
+                if (!(w > 0)) continue;
                 int t = map.Target[p];
-                double w = map.Weight[p];
                 for (int k = 0; k < 3; k++)
                 {
                     int ck = Column[tri[3 * t + k]];
@@ -58,16 +59,16 @@ namespace ExpressionBasis.Solve
         /// FreeCount each): Σ over pairs of w gₖ · (row c of S), minus the coupling to fixed
         /// vertices at positions <paramref name="x"/>.
         /// </summary>
-        public void AccumulateRightHandSide(TargetGradientOperator op, TriangleMap map, bool[] usedPair,
+        public void AccumulateRightHandSide(TargetGradientOperator op, TriangleMap map, double[] weight,
                                             System.Func<int, Mat3> sourceGradient, Vec3[] x,
                                             double[] rx, double[] ry, double[] rz)
         {
             var tri = op.Triangles;
             for (int p = 0; p < map.Count; p++)
             {
-                if (!usedPair[p]) continue;
+                double w = weight[p];
+                if (!(w > 0)) continue;
                 int t = map.Target[p];
-                double w = map.Weight[p];
                 var s = sourceGradient(map.Source[p]);
                 Vec3 s0 = s.Row(0), s1 = s.Row(1), s2 = s.Row(2);
                 int v0 = tri[3 * t], v1 = tri[3 * t + 1], v2 = tri[3 * t + 2];

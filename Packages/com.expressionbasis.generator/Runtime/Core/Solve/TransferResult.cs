@@ -9,8 +9,9 @@ namespace ExpressionBasis.Solve
         /// <summary>Largest and mean distance of the output's vertices from the target neutral.</summary>
         public double MaxDisplacement { get; set; }
         public double MeanDisplacement { get; set; }
-        /// <summary>sqrt(Σ‖T_t − S_s P_t‖² / Σ‖S_s P_t − P_t‖²) over M: how much of the source's
-        /// in-plane gradient change the output fails to reproduce (0 = all of it).</summary>
+        /// <summary>sqrt(Σ w‖T_t − S_s P_t‖² / Σ w‖S_s P_t − P_t‖²) over M, w the pairs' weights
+        /// (<see cref="PairWeights"/>): how much of the source's in-plane gradient change the output
+        /// fails to reproduce (0 = all of it).</summary>
         public double GradientResidual { get; set; }
     }
 
