@@ -72,7 +72,7 @@ namespace ExpressionBasis.Solve
             // Which target vertices are held: still ones (pinning) and one anchor per piece.
             var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal)) : null;
             var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
-            var localDeformation = LocalDeformations(fixedVertices.Moving, input.TargetTriangles, alignedSource,
+            var localDeformation = LocalDeformations(fixedVertices, input.TargetTriangles, alignedSource,
                                                      input.DeformedSource ?? target, input.SourceTriangles, map, weight);
             result.PinnedCount = fixedVertices.PinnedCount;
             result.AnchorCount = fixedVertices.AnchorCount;
@@ -175,37 +175,53 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>
-        /// For each anchor or isolated vertex, the local deformation F from the aligned source
-        /// neutral to the target: the mean, over the used pairs whose target triangle touches the
-        /// vertex, of the source triangle's frame (equation (1)) deformed onto the target times its
-        /// aligned neutral frame inverted, V'_s V_s⁻¹. The vertex's displacement is then F times
-        /// the source's aligned displacement, so a scaled target gets scaled motion. (With the same
-        /// topology the deformed source is the target itself; across topologies it is the
-        /// correspondence's fit, so that triangles of other sizes do not read as a scale.)
+        /// For each anchor or isolated vertex, the deformation F from the aligned source neutral to
+        /// the target, so that the vertex's displacement is F times the source's aligned
+        /// displacement and a scaled target gets scaled motion. F is the linear part of the affine
+        /// map that best takes the source onto the target over the vertex's whole piece, in the
+        /// frames of equation (1): F = argmin Σ wₚ ‖F V_s − V′_s‖²_F over the used pairs whose
+        /// target triangle is in the piece, that is F = (Σ wₚ V′_s V_sᵀ)(Σ wₚ V_s V_sᵀ)⁻¹, with V_s
+        /// the aligned source triangle's frame, V′_s the same triangle deformed onto the target
+        /// (with the same topology, the target itself; across topologies the correspondence's fit,
+        /// so that triangles of other sizes do not read as a scale) and wₚ the pairs' weights.
+        /// It was the mean of V′V⁻¹ over the anchor's own triangles, which let one thin triangle there
+        /// (its V′V⁻¹ scales the normal by the square root of its area ratio) or the neighbours its
+        /// apex distorts move the whole piece, by 20% of the largest displacement at a sine of
+        /// 1e-2 with pinning off. The fit over the piece averages over all of its triangles, by
+        /// area, and is exact where the target is a similarity of the source, as the mean was.
+        /// Isolated vertices, in no piece, take the fit over every used pair (they took F = I, so
+        /// without the alignment to scale it their motion missed the target's size).
         /// </summary>
-        static Mat3[] LocalDeformations(int[] moving, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
+        static Mat3[] LocalDeformations(FixedVertices fixedVertices, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
                                         int[] sourceTriangles, TriangleMap map, double[] weight)
         {
+            var moving = fixedVertices.Moving;
             var result = new Mat3[moving.Length];
             if (moving.Length == 0) return result;
-            var slot = new Dictionary<int, int>();
-            for (int i = 0; i < moving.Length; i++) slot[moving[i]] = i;
-            var sum = new Mat3[moving.Length];
-            var count = new int[moving.Length];
+            int pieces = fixedVertices.ComponentCount; // index `pieces`: every piece together
+            var cross = new Mat3[pieces + 1];
+            var gram = new Mat3[pieces + 1];
             for (int p = 0; p < map.Count; p++)
             {
-                if (!(weight[p] > 0)) continue;
-                int t = map.Target[p], s = map.Source[p];
-                for (int k = 0; k < 3; k++)
-                {
-                    if (!slot.TryGetValue(targetTriangles[3 * t + k], out int i)) continue;
-                    if (!SourceGradient.Frame(alignedSource, sourceTriangles, s).TryInvert(out var inv)) continue;
-                    sum[i] += SourceGradient.Frame(deformedSource, sourceTriangles, s) * inv;
-                    count[i]++;
-                }
+                double w = weight[p];
+                if (!(w > 0)) continue;
+                int s = map.Source[p];
+                int r = fixedVertices.Piece[targetTriangles[3 * map.Target[p]]];
+                var v = SourceGradient.Frame(alignedSource, sourceTriangles, s);
+                var vt = v.Transpose();
+                var c = w * (SourceGradient.Frame(deformedSource, sourceTriangles, s) * vt);
+                var g = w * (v * vt);
+                cross[r] += c;
+                gram[r] += g;
+                cross[pieces] += c;
+                gram[pieces] += g;
             }
             for (int i = 0; i < moving.Length; i++)
-                result[i] = count[i] > 0 ? (1.0 / count[i]) * sum[i] : Mat3.Identity;
+            {
+                int r = fixedVertices.Piece[moving[i]];
+                if (r < 0) r = pieces;
+                result[i] = gram[r].TryInvert(out var inv) ? cross[r] * inv : Mat3.Identity;
+            }
             return result;
         }
 

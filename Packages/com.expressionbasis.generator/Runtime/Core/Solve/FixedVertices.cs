@@ -29,10 +29,14 @@ namespace ExpressionBasis.Solve
         public int IsolatedCount { get; }
         /// <summary>Anchors and isolated vertices: their position follows the mapped source displacement.</summary>
         public int[] Moving { get; }
+        /// <summary>Each vertex's piece (connected through used triangles), 0 … ComponentCount − 1;
+        /// −1 for isolated vertices.</summary>
+        public int[] Piece { get; }
 
-        FixedVertices(FixedKind[] kind, int components, int[] moving)
+        FixedVertices(FixedKind[] kind, int components, int[] moving, int[] piece)
         {
             Kind = kind;
+            Piece = piece;
             ComponentCount = components;
             Moving = moving;
             foreach (var k in kind)
@@ -90,7 +94,7 @@ namespace ExpressionBasis.Solve
                 moving.Add(best[r]);
             }
             moving.Sort();
-            return new FixedVertices(kind, pieces, moving.ToArray());
+            return new FixedVertices(kind, pieces, moving.ToArray(), piece);
         }
     }
 }
