@@ -43,6 +43,8 @@ namespace ExpressionBasis.Solve
             for (int e = 0; e < shapes.Count; e++)
                 if (shapes[e].Length != source.Length)
                     throw new ArgumentException($"expression {e} has {shapes[e].Length} vertices; the source neutral has {source.Length}");
+            if (input.ShapeNames != null && input.ShapeNames.Count != shapes.Count)
+                throw new ArgumentException($"{input.ShapeNames.Count} shape names for {shapes.Count} source shapes");
             if (sameTopology && (source.Length != nT || input.SourceTriangles.Length != input.TargetTriangles.Length))
                 throw new ArgumentException($"same-topology transfer needs equal meshes: the source has {source.Length} vertices and {input.SourceTriangles.Length / 3} triangles, the target {nT} and {input.TargetTriangles.Length / 3}");
             double targetDiagonal = Bounds.Diagonal(target);
@@ -70,8 +72,10 @@ namespace ExpressionBasis.Solve
                 if (weight[p] > 0) usedTriangle[map.Target[p]] = true;
 
             // Which target vertices are held: still ones (pinning) and one anchor per piece.
-            var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal)) : null;
+            double pinTolerance = options.PinTolerance * sourceDiagonal;
+            var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, pinTolerance)) : null;
             var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
+            if (options.Pin) WarnAboutShapesThatMoveEverything(result, input, pinTolerance, vertices, fixedVertices);
             var localDeformation = LocalDeformations(fixedVertices, input.TargetTriangles, alignedSource,
                                                      input.DeformedSource ?? target, input.SourceTriangles, map, weight);
             result.PinnedCount = fixedVertices.PinnedCount;
@@ -161,6 +165,51 @@ namespace ExpressionBasis.Solve
                 x[v] = target[v] + localDeformation[i] * d;
             }
             return x;
+        }
+
+        /// <summary>A source shape that moves more than this share of the source's vertices is
+        /// named in a warning: pinning holds only the vertices that no shape moves.</summary>
+        public const double WholeMeshShare = 0.9;
+
+        /// <summary>
+        /// Pinning holds the vertices that no source shape moves, so one shape that moves the whole
+        /// head (an identity taken from a folder with the expressions) silently leaves nothing
+        /// pinned, and the other shapes drift as pinning was there to prevent. Each shape that
+        /// moves more than <see cref="WholeMeshShare"/> of the source's vertices gets a warning
+        /// that names it and says how many vertices pinning holds with it and would hold without
+        /// every such shape.
+        /// </summary>
+        static void WarnAboutShapesThatMoveEverything(TransferResult result, TransferInput input, double pinTolerance,
+                                                      VertexCorrespondence vertices, FixedVertices fixedVertices)
+        {
+            var shapes = input.SourceShapes;
+            var neutral = input.SourceNeutral;
+            int n = neutral.Length;
+            if (n == 0) return;
+            var wholeMesh = new List<int>();
+            var movedCount = new int[shapes.Count];
+            for (int e = 0; e < shapes.Count; e++)
+            {
+                foreach (bool m in MovedVertices(neutral, new[] { shapes[e] }, pinTolerance)) if (m) movedCount[e]++;
+                if (movedCount[e] > WholeMeshShare * n) wholeMesh.Add(e);
+            }
+            if (wholeMesh.Count == 0) return;
+            var others = new List<Vec3[]>();
+            for (int e = 0; e < shapes.Count; e++) if (!wholeMesh.Contains(e)) others.Add(shapes[e]);
+            var stillWithout = StillVertices(vertices, MovedVertices(neutral, others, pinTolerance));
+            int pinnedWithout = 0;
+            for (int v = 0; v < stillWithout.Length; v++)
+                if (stillWithout[v] && fixedVertices.Piece[v] >= 0) pinnedWithout++; // as Plan pins: vertices in a piece
+            string without = wholeMesh.Count > 1 ? $"without the {wholeMesh.Count} such shapes" : "without it";
+            foreach (int e in wholeMesh)
+            {
+                string name = input.ShapeNames != null ? $"'{input.ShapeNames[e]}'" : $"{e}";
+                result.Warnings.Add(FormattableString.Invariant(
+                    $"source shape {name} moves {movedCount[e]} of the {n} source vertices ({Math.Floor(100.0 * movedCount[e] / n)}%), ") +
+                    FormattableString.Invariant(
+                    $"so pinning holds only {fixedVertices.PinnedCount} still target vertices ({pinnedWithout} {without}) and the other shapes can drift; ") +
+                    "leave whole-head shapes such as identities out of the source shapes");
+            }
         }
 
         /// <summary>Source vertices that some expression moves by more than <paramref name="tolerance"/>.</summary>

@@ -10,6 +10,9 @@ namespace ExpressionBasis.Solve
         public Vec3[] SourceNeutral { get; set; }
         public int[] SourceTriangles { get; set; }
         public IReadOnlyList<Vec3[]> SourceShapes { get; set; }
+        /// <summary>Optional names of <see cref="SourceShapes"/>, in the same order, for messages
+        /// (<see cref="TransferResult.Warnings"/>); null names them by index.</summary>
+        public IReadOnlyList<string> ShapeNames { get; set; }
         public Vec3[] TargetNeutral { get; set; }
         public int[] TargetTriangles { get; set; }
 

@@ -28,6 +28,10 @@ namespace ExpressionBasis.Solve
         public int DegenerateTargetTriangles { get; set; }
         public int DegenerateSourceTriangles { get; set; }
         public int FactorNonZeros { get; set; }
+        /// <summary>What the caller should tell the user about the inputs (one sentence each, naming
+        /// the shape), for example a source shape that moves nearly every vertex and so leaves
+        /// pinning almost nothing to hold. Empty when there is nothing to say.</summary>
+        public List<string> Warnings { get; } = new List<string>();
         /// <summary>Seconds per phase, in the order they ran.</summary>
         public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
     }
