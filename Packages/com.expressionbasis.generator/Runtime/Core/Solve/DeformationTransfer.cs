@@ -43,6 +43,8 @@ namespace ExpressionBasis.Solve
             for (int e = 0; e < shapes.Count; e++)
                 if (shapes[e].Length != source.Length)
                     throw new ArgumentException($"expression {e} has {shapes[e].Length} vertices; the source neutral has {source.Length}");
+            if (input.ShapeNames != null && input.ShapeNames.Count != shapes.Count)
+                throw new ArgumentException($"{input.ShapeNames.Count} shape names for {shapes.Count} source shapes");
             if (sameTopology && (source.Length != nT || input.SourceTriangles.Length != input.TargetTriangles.Length))
                 throw new ArgumentException($"same-topology transfer needs equal meshes: the source has {source.Length} vertices and {input.SourceTriangles.Length / 3} triangles, the target {nT} and {input.TargetTriangles.Length / 3}");
             double targetDiagonal = Bounds.Diagonal(target);
@@ -63,25 +65,25 @@ namespace ExpressionBasis.Solve
             var frames = new SourceFrames(source, input.SourceTriangles, sourceDiagonal);
             result.DegenerateTargetTriangles = op.DegenerateCount;
             result.DegenerateSourceTriangles = frames.DegenerateCount;
-            var usedPair = new bool[map.Count];
+            // Each pair's weight in the sum (area, so that thin triangles count for little); 0 leaves it out.
+            var weight = PairWeights.Compute(map, op.Valid, frames.Valid, target, input.TargetTriangles, alignedSource, input.SourceTriangles);
             var usedTriangle = new bool[op.Valid.Length];
             for (int p = 0; p < map.Count; p++)
-            {
-                usedPair[p] = op.Valid[map.Target[p]] && frames.Valid[map.Source[p]] && map.Weight[p] > 0;
-                if (usedPair[p]) usedTriangle[map.Target[p]] = true;
-            }
+                if (weight[p] > 0) usedTriangle[map.Target[p]] = true;
 
             // Which target vertices are held: still ones (pinning) and one anchor per piece.
-            var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, options.PinTolerance * sourceDiagonal)) : null;
+            double pinTolerance = options.PinTolerance * sourceDiagonal;
+            var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, pinTolerance)) : null;
             var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
-            var localDeformation = LocalDeformations(fixedVertices.Moving, input.TargetTriangles, alignedSource,
-                                                     input.DeformedSource ?? target, input.SourceTriangles, map, usedPair);
+            if (options.Pin) WarnAboutShapesThatMoveEverything(result, input, pinTolerance, vertices, fixedVertices);
+            var localDeformation = LocalDeformations(fixedVertices, input.TargetTriangles, alignedSource,
+                                                     input.DeformedSource ?? target, input.SourceTriangles, map, weight);
             result.PinnedCount = fixedVertices.PinnedCount;
             result.AnchorCount = fixedVertices.AnchorCount;
             result.IsolatedCount = fixedVertices.IsolatedCount;
             result.ComponentCount = fixedVertices.ComponentCount;
 
-            var normal = new NormalEquations(op, map, usedPair, fixedVertices);
+            var normal = new NormalEquations(op, map, weight, fixedVertices);
             result.FreeVertexCount = normal.FreeCount;
             Phase("gradient operator");
 
@@ -105,7 +107,7 @@ namespace ExpressionBasis.Solve
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
-                normal.AccumulateRightHandSide(op, map, usedPair, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
+                normal.AccumulateRightHandSide(op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;
@@ -129,7 +131,7 @@ namespace ExpressionBasis.Solve
                     if (c >= 0) x[v] = new Vec3(columns[3 * e][c], columns[3 * e + 1][c], columns[3 * e + 2][c]);
                 }
                 result.Shapes[e] = x;
-                result.Statistics[e] = Measure(x, target, op, map, usedPair, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
+                result.Statistics[e] = Measure(x, target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });
             Phase("measure");
             return result;
@@ -165,6 +167,51 @@ namespace ExpressionBasis.Solve
             return x;
         }
 
+        /// <summary>A source shape that moves more than this share of the source's vertices is
+        /// named in a warning: pinning holds only the vertices that no shape moves.</summary>
+        public const double WholeMeshShare = 0.9;
+
+        /// <summary>
+        /// Pinning holds the vertices that no source shape moves, so one shape that moves the whole
+        /// head (an identity taken from a folder with the expressions) silently leaves nothing
+        /// pinned, and the other shapes drift as pinning was there to prevent. Each shape that
+        /// moves more than <see cref="WholeMeshShare"/> of the source's vertices gets a warning
+        /// that names it and says how many vertices pinning holds with it and would hold without
+        /// every such shape.
+        /// </summary>
+        static void WarnAboutShapesThatMoveEverything(TransferResult result, TransferInput input, double pinTolerance,
+                                                      VertexCorrespondence vertices, FixedVertices fixedVertices)
+        {
+            var shapes = input.SourceShapes;
+            var neutral = input.SourceNeutral;
+            int n = neutral.Length;
+            if (n == 0) return;
+            var wholeMesh = new List<int>();
+            var movedCount = new int[shapes.Count];
+            for (int e = 0; e < shapes.Count; e++)
+            {
+                foreach (bool m in MovedVertices(neutral, new[] { shapes[e] }, pinTolerance)) if (m) movedCount[e]++;
+                if (movedCount[e] > WholeMeshShare * n) wholeMesh.Add(e);
+            }
+            if (wholeMesh.Count == 0) return;
+            var others = new List<Vec3[]>();
+            for (int e = 0; e < shapes.Count; e++) if (!wholeMesh.Contains(e)) others.Add(shapes[e]);
+            var stillWithout = StillVertices(vertices, MovedVertices(neutral, others, pinTolerance));
+            int pinnedWithout = 0;
+            for (int v = 0; v < stillWithout.Length; v++)
+                if (stillWithout[v] && fixedVertices.Piece[v] >= 0) pinnedWithout++; // as Plan pins: vertices in a piece
+            string without = wholeMesh.Count > 1 ? $"without the {wholeMesh.Count} such shapes" : "without it";
+            foreach (int e in wholeMesh)
+            {
+                string name = input.ShapeNames != null ? $"'{input.ShapeNames[e]}'" : $"{e}";
+                result.Warnings.Add(FormattableString.Invariant(
+                    $"source shape {name} moves {movedCount[e]} of the {n} source vertices ({Math.Floor(100.0 * movedCount[e] / n)}%), ") +
+                    FormattableString.Invariant(
+                    $"so pinning holds only {fixedVertices.PinnedCount} still target vertices ({pinnedWithout} {without}) and the other shapes can drift; ") +
+                    "leave whole-head shapes such as identities out of the source shapes");
+            }
+        }
+
         /// <summary>Source vertices that some expression moves by more than <paramref name="tolerance"/>.</summary>
         public static bool[] MovedVertices(Vec3[] neutral, IReadOnlyList<Vec3[]> shapes, double tolerance)
         {
@@ -177,41 +224,57 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>
-        /// For each anchor or isolated vertex, the local deformation F from the aligned source
-        /// neutral to the target: the mean, over the used pairs whose target triangle touches the
-        /// vertex, of the source triangle's frame (equation (1)) deformed onto the target times its
-        /// aligned neutral frame inverted, V'_s V_s⁻¹. The vertex's displacement is then F times
-        /// the source's aligned displacement, so a scaled target gets scaled motion. (With the same
-        /// topology the deformed source is the target itself; across topologies it is the
-        /// correspondence's fit, so that triangles of other sizes do not read as a scale.)
+        /// For each anchor or isolated vertex, the deformation F from the aligned source neutral to
+        /// the target, so that the vertex's displacement is F times the source's aligned
+        /// displacement and a scaled target gets scaled motion. F is the linear part of the affine
+        /// map that best takes the source onto the target over the vertex's whole piece, in the
+        /// frames of equation (1): F = argmin Σ wₚ ‖F V_s − V′_s‖²_F over the used pairs whose
+        /// target triangle is in the piece, that is F = (Σ wₚ V′_s V_sᵀ)(Σ wₚ V_s V_sᵀ)⁻¹, with V_s
+        /// the aligned source triangle's frame, V′_s the same triangle deformed onto the target
+        /// (with the same topology, the target itself; across topologies the correspondence's fit,
+        /// so that triangles of other sizes do not read as a scale) and wₚ the pairs' weights.
+        /// It was the mean of V′V⁻¹ over the anchor's own triangles, which let one thin triangle there
+        /// (its V′V⁻¹ scales the normal by the square root of its area ratio) or the neighbours its
+        /// apex distorts move the whole piece, by 20% of the largest displacement at a sine of
+        /// 1e-2 with pinning off. The fit over the piece averages over all of its triangles, by
+        /// area, and is exact where the target is a similarity of the source, as the mean was.
+        /// Isolated vertices, in no piece, take the fit over every used pair (they took F = I, so
+        /// without the alignment to scale it their motion missed the target's size).
         /// </summary>
-        static Mat3[] LocalDeformations(int[] moving, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
-                                        int[] sourceTriangles, TriangleMap map, bool[] usedPair)
+        static Mat3[] LocalDeformations(FixedVertices fixedVertices, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
+                                        int[] sourceTriangles, TriangleMap map, double[] weight)
         {
+            var moving = fixedVertices.Moving;
             var result = new Mat3[moving.Length];
             if (moving.Length == 0) return result;
-            var slot = new Dictionary<int, int>();
-            for (int i = 0; i < moving.Length; i++) slot[moving[i]] = i;
-            var sum = new Mat3[moving.Length];
-            var count = new int[moving.Length];
+            int pieces = fixedVertices.ComponentCount; // index `pieces`: every piece together
+            var cross = new Mat3[pieces + 1];
+            var gram = new Mat3[pieces + 1];
             for (int p = 0; p < map.Count; p++)
             {
-                if (!usedPair[p]) continue;
-                int t = map.Target[p], s = map.Source[p];
-                for (int k = 0; k < 3; k++)
-                {
-                    if (!slot.TryGetValue(targetTriangles[3 * t + k], out int i)) continue;
-                    if (!SourceGradient.Frame(alignedSource, sourceTriangles, s).TryInvert(out var inv)) continue;
-                    sum[i] += SourceGradient.Frame(deformedSource, sourceTriangles, s) * inv;
-                    count[i]++;
-                }
+                double w = weight[p];
+                if (!(w > 0)) continue;
+                int s = map.Source[p];
+                int r = fixedVertices.Piece[targetTriangles[3 * map.Target[p]]];
+                var v = SourceGradient.Frame(alignedSource, sourceTriangles, s);
+                var vt = v.Transpose();
+                var c = w * (SourceGradient.Frame(deformedSource, sourceTriangles, s) * vt);
+                var g = w * (v * vt);
+                cross[r] += c;
+                gram[r] += g;
+                cross[pieces] += c;
+                gram[pieces] += g;
             }
             for (int i = 0; i < moving.Length; i++)
-                result[i] = count[i] > 0 ? (1.0 / count[i]) * sum[i] : Mat3.Identity;
+            {
+                int r = fixedVertices.Piece[moving[i]];
+                if (r < 0) r = pieces;
+                result[i] = gram[r].TryInvert(out var inv) ? cross[r] * inv : Mat3.Identity;
+            }
             return result;
         }
 
-        static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, bool[] usedPair,
+        static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, double[] weight,
                                        Func<int, Mat3> sourceGradient)
         {
             double max = 0, sum = 0;
@@ -224,12 +287,13 @@ namespace ExpressionBasis.Solve
             double residual = 0, change = 0;
             for (int p = 0; p < map.Count; p++)
             {
-                if (!usedPair[p]) continue;
+                double w = weight[p];
+                if (!(w > 0)) continue;
                 int t = map.Target[p];
                 var projection = op.Apply(t, target); // P_t = W W⁺: the target plane's projection
                 var wanted = sourceGradient(map.Source[p]) * projection;
-                residual += map.Weight[p] * (op.Apply(t, x) - wanted).FrobeniusSquared;
-                change += map.Weight[p] * (wanted - projection).FrobeniusSquared;
+                residual += w * (op.Apply(t, x) - wanted).FrobeniusSquared;
+                change += w * (wanted - projection).FrobeniusSquared;
             }
             return new ShapeStatistics
             {

@@ -9,8 +9,9 @@ namespace ExpressionBasis.Solve
         /// <summary>Largest and mean distance of the output's vertices from the target neutral.</summary>
         public double MaxDisplacement { get; set; }
         public double MeanDisplacement { get; set; }
-        /// <summary>sqrt(Σ‖T_t − S_s P_t‖² / Σ‖S_s P_t − P_t‖²) over M: how much of the source's
-        /// in-plane gradient change the output fails to reproduce (0 = all of it).</summary>
+        /// <summary>sqrt(Σ w‖T_t − S_s P_t‖² / Σ w‖S_s P_t − P_t‖²) over M, w the pairs' weights
+        /// (<see cref="PairWeights"/>): how much of the source's in-plane gradient change the output
+        /// fails to reproduce (0 = all of it).</summary>
         public double GradientResidual { get; set; }
     }
 
@@ -27,6 +28,10 @@ namespace ExpressionBasis.Solve
         public int DegenerateTargetTriangles { get; set; }
         public int DegenerateSourceTriangles { get; set; }
         public int FactorNonZeros { get; set; }
+        /// <summary>What the caller should tell the user about the inputs (one sentence each, naming
+        /// the shape), for example a source shape that moves nearly every vertex and so leaves
+        /// pinning almost nothing to hold. Empty when there is nothing to say.</summary>
+        public List<string> Warnings { get; } = new List<string>();
         /// <summary>Seconds per phase, in the order they ran.</summary>
         public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
     }
