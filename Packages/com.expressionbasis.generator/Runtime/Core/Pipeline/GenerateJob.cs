@@ -248,6 +248,7 @@ namespace ExpressionBasis.Pipeline
                 SourceShapes = r.SourceShapes,
                 TargetNeutral = r.TargetPositions,
                 TargetTriangles = r.TargetTriangles,
+                ShapeNames = q.ShapeNames,
             }.Through(r.Correspondence);
             Log.WriteLine($"solving {r.SourceShapes.Length} expressions on {r.TargetPositions.Length} vertices, {r.TargetTriangles.Length / 3} triangles");
             int lastQuarter = 0;
@@ -265,11 +266,11 @@ namespace ExpressionBasis.Pipeline
                 }
             }, Cancel);
             r.Timings.AddRange(r.Transfer.Timings);
+            r.Warnings.AddRange(r.Transfer.Warnings);
             var a = r.Transfer.Alignment;
             var (degrees, axis) = a.AxisAngle();
             Log.WriteLine(FormattableString.Invariant(
                 $"  alignment: scale {a.Scale:G6}, rotation {degrees:F2}° about ({axis.X:F3}, {axis.Y:F3}, {axis.Z:F3}), translation ({a.Translation.X:G4}, {a.Translation.Y:G4}, {a.Translation.Z:G4}); {r.Transfer.PinnedCount} vertices pinned, {r.Transfer.AnchorCount} anchors, {r.Transfer.FreeVertexCount} solved"));
-            foreach (var w in r.Warnings) Log.WriteLine("warning: " + w);
             foreach (var shape in r.Transfer.Shapes)
                 foreach (var p in shape)
                     if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");

@@ -135,5 +135,25 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 Assert.That(summary, Does.Match(@"\(\d+ of \d+ vertices pinned, \d+ anchors"));
             }
         }
+
+        [Test]
+        public void AShapeThatMovesTheWholeHeadIsWarnedAboutByName()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = Sample(temp);
+                // A whole-head identity file taken from a folder: the target's proportions on the source's topology.
+                File.Copy(Path.Combine(input, "target_neutral.obj"), Path.Combine(input, "source_expressions", "identity_wide.obj"));
+                var (code, output, error) = Run(Generate(input, "--out", temp.File("out"), "--report", temp.File("report.json")));
+                Assert.That(code, Is.EqualTo(ExitCode.Success), error);
+                Assert.That(error, Does.Contain("warning:").And.Contain("identity_wide"));
+                Assert.That(output, Does.Contain("1 warning"));
+                var report = File.ReadAllText(temp.File("report.json"));
+                int warnings = report.IndexOf("\"warnings\"", System.StringComparison.Ordinal);
+                Assert.That(warnings, Is.GreaterThan(0), "the report has a warnings list");
+                var list = report.Substring(warnings, report.IndexOf(']', warnings) - warnings);
+                Assert.That(list, Does.Contain("identity_wide"), "the report lists the warning");
+            }
+        }
     }
 }
