@@ -9,18 +9,24 @@ namespace ExpressionBasis.Output
     {
         public static byte[] Encode(int width, int height, byte[] rgb)
         {
-            var raw = new MemoryStream();
-            for (int y = 0; y < height; y++)
-            {
-                raw.WriteByte(0); // filter: none
-                raw.Write(rgb, 3 * width * y, 3 * width);
-            }
-            var data = raw.ToArray();
+            // The rows go through deflate one by one (each after its filter byte), the zlib
+            // checksum taken as they go, so that no second copy of a large image is made.
             var z = new MemoryStream();
             z.WriteByte(0x78);
             z.WriteByte(0x9C);
-            using (var deflate = new DeflateStream(z, CompressionLevel.Optimal, leaveOpen: true)) deflate.Write(data, 0, data.Length);
-            WriteBigEndian(z, Adler32(data));
+            uint a = 1, b = 0;
+            var filter = new byte[] { 0 }; // filter: none
+            using (var deflate = new DeflateStream(z, CompressionLevel.Optimal, leaveOpen: true))
+            {
+                for (int y = 0; y < height; y++)
+                {
+                    deflate.Write(filter, 0, 1);
+                    deflate.Write(rgb, 3 * width * y, 3 * width);
+                    Adler32(filter, 0, 1, ref a, ref b);
+                    Adler32(rgb, 3 * width * y, 3 * width, ref a, ref b);
+                }
+            }
+            WriteBigEndian(z, (b << 16) | a);
             var png = new MemoryStream();
             png.Write(new byte[] { 137, 80, 78, 71, 13, 10, 26, 10 }, 0, 8);
             var header = new MemoryStream();
@@ -63,15 +69,13 @@ namespace ExpressionBasis.Output
             return crc;
         }
 
-        static uint Adler32(byte[] data)
+        static void Adler32(byte[] data, int offset, int count, ref uint a, ref uint b)
         {
-            uint a = 1, b = 0;
-            foreach (var d in data)
+            for (int i = offset; i < offset + count; i++)
             {
-                a = (a + d) % 65521;
+                a = (a + data[i]) % 65521;
                 b = (b + a) % 65521;
             }
-            return (b << 16) | a;
         }
 
         static void WriteBigEndian(Stream s, uint v)
