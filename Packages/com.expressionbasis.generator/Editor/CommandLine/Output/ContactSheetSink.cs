@@ -5,12 +5,20 @@ using ExpressionBasis.Pipeline;
 
 namespace ExpressionBasis.Output
 {
-    /// <summary>`--preview`: the contact sheet, the source's neutral and expressions above the
-    /// target's, the target seen from the front of the aligned source.</summary>
+    /// <summary>`--preview`: the contact sheet, one cell per expression (neutral first) with the
+    /// template's tiles above the target's, the target seen from the front of the aligned source;
+    /// `--preview-views` adds the three-quarter view.</summary>
     public sealed class ContactSheetSink : IResultSink
     {
         readonly string _path;
-        public ContactSheetSink(string path) { _path = path; }
+        readonly IReadOnlyList<ContactSheetView> _views;
+
+        public ContactSheetSink(string path, IReadOnlyList<ContactSheetView> views = null)
+        {
+            _path = path;
+            _views = views;
+        }
+
         public string Name => "--preview";
         public IEnumerable<string> Files { get { yield return _path; } }
 
@@ -19,7 +27,7 @@ namespace ExpressionBasis.Output
             var rotation = r.Transfer.Alignment.Rotation;
             var rows = new List<ContactSheet.Row>
             {
-                new ContactSheet.Row { Label = "source", Triangles = r.SourceNeutral.Triangles, Colour = (150, 175, 205) },
+                new ContactSheet.Row { Label = "template", Triangles = r.SourceNeutral.Triangles, Colour = (150, 175, 205) },
                 new ContactSheet.Row
                 {
                     Label = "target", Triangles = r.TargetTriangles, Colour = (215, 175, 150),
@@ -30,7 +38,9 @@ namespace ExpressionBasis.Output
             rows[0].Frames.AddRange(r.SourceShapes);
             rows[1].Frames.Add(r.TargetPositions);
             rows[1].Frames.AddRange(r.Transfer.Shapes);
-            AtomicFile.WriteBytes(_path, ContactSheet.Render(rows));
+            var names = new List<string> { "neutral" };
+            names.AddRange(r.ShapeNames);
+            AtomicFile.WriteBytes(_path, ContactSheet.Render(rows, names, _views));
         }
     }
 }

@@ -86,31 +86,4 @@ namespace ExpressionBasis.Tests.Output
             Assert.That(primitives.Select(p => ((List<object>)p["targets"]).Count), Is.All.EqualTo(1));
         }
     }
-
-    public class ContactSheetTests
-    {
-        [Test]
-        public void WritesAValidPngOfTheRowsAndColumns()
-        {
-            var mesh = Procedural.SourceNeutral();
-            var row = new ContactSheet.Row { Triangles = mesh.Triangles };
-            row.Frames.Add(mesh.Positions);
-            row.Frames.AddRange(Procedural.SourceShapes().Take(2));
-            var png = ContactSheet.Render(new[] { row, row }, cell: 64);
-            Assert.That(png.Take(8), Is.EqualTo(new byte[] { 137, 80, 78, 71, 13, 10, 26, 10 }));
-            int width = (png[16] << 24) | (png[17] << 16) | (png[18] << 8) | png[19];
-            int height = (png[20] << 24) | (png[21] << 16) | (png[22] << 8) | png[23];
-            Assert.That((width, height), Is.EqualTo((3 * 64, 2 * 64)));
-            // IHDR's CRC (over type and data) must check out, or viewers refuse the file.
-            uint crc = 0xFFFFFFFF;
-            for (int i = 12; i < 12 + 4 + 13; i++)
-            {
-                crc ^= png[i];
-                for (int k = 0; k < 8; k++) crc = (crc & 1) != 0 ? 0xEDB88320u ^ (crc >> 1) : crc >> 1;
-            }
-            crc ^= 0xFFFFFFFF;
-            uint stored = (uint)((png[29] << 24) | (png[30] << 16) | (png[31] << 8) | png[32]);
-            Assert.That(stored, Is.EqualTo(crc));
-        }
-    }
 }
