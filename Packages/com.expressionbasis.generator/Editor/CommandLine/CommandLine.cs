@@ -21,7 +21,7 @@ namespace ExpressionBasis.Pipeline
 @"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
                                 [--markers M.json | --map map.json] [--no-pin] [--pin-tolerance F]
                                 [--no-align] [--report R.json] [--gltf G.gltf] [--preview P.png]
-                                [--threads N] [--quiet]
+                                [--preview-views front,three-quarter] [--threads N] [--quiet]
 
 Gives the target neutral the source's expressions by deformation transfer and writes
 DIR/<shape>.obj for each source shape (named by the file's stem).
@@ -39,8 +39,11 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --no-align               do not align the source to the target (similarity transform)
   --report R.json          write a JSON report (per-shape displacement and residual, timings)
   --gltf G.gltf            also write a glTF 2.0 file with one morph target per expression
-  --preview P.png          also write a contact sheet: source neutral and expressions above the
-                           target's, seen from the front (+z, y up)
+  --preview P.png          also write a contact sheet: a grid of labelled cells (8 to a row), the
+                           neutral then each expression, the source (template) above the target,
+                           seen from the front (+z, y up); red shows where each expression moves
+  --preview-views V,...    the sheet's views, side by side in each cell: front, three-quarter
+                           (turned 40 degrees about the up axis); default front
   --threads N              cores to use (default 0: all)
   --quiet                  no progress on stderr
 
@@ -243,6 +246,7 @@ commands:
                     case "--report": o.ReportPath = Value(args, ref i); break;
                     case "--gltf": o.GltfPath = Value(args, ref i); break;
                     case "--preview": o.PreviewPath = Value(args, ref i); break;
+                    case "--preview-views": ParsePreviewViews(Value(args, ref i), o.PreviewViews); break;
                     case "--markers": o.MarkersPath = Value(args, ref i); break;
                     case "--map": o.MapPath = Value(args, ref i); break;
                     case "--no-pin": o.Pin = false; break;
@@ -269,7 +273,27 @@ commands:
                 }
             }
             if (o.MarkersPath != null && o.MapPath != null) throw new UsageException("give --markers or --map, not both");
+            if (o.PreviewViews.Count > 0 && o.PreviewPath == null) throw new UsageException("--preview-views needs --preview P.png");
             return o;
+        }
+
+        /// <summary>`--preview-views front,three-quarter`: the views in the order given (a view
+        /// named twice is drawn once); an unknown or empty name is a usage error.</summary>
+        static void ParsePreviewViews(string list, List<Output.ContactSheetView> views)
+        {
+            foreach (var part in list.Split(','))
+            {
+                var name = part.Trim();
+                Output.ContactSheetView view;
+                switch (name)
+                {
+                    case "front": view = Output.ContactSheetView.Front; break;
+                    case "three-quarter": view = Output.ContactSheetView.ThreeQuarter; break;
+                    case "": throw new UsageException($"--preview-views '{list}' has an empty view name (known: front, three-quarter)");
+                    default: throw new UsageException($"--preview-views: unknown view '{name}' (known: front, three-quarter)");
+                }
+                if (!views.Contains(view)) views.Add(view);
+            }
         }
 
         public static string Value(IReadOnlyList<string> args, ref int i)

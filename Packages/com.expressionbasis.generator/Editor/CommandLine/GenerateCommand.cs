@@ -19,6 +19,7 @@ namespace ExpressionBasis.Pipeline
             if (o.SourceShapes.Count == 0) throw new UsageException("--source-shapes is required");
             if (o.TargetNeutral == null) throw new UsageException("--target-neutral is required");
             if (o.MarkersPath != null && o.MapPath != null) throw new UsageException("give --markers or --map, not both");
+            if (o.PreviewViews.Count > 0 && o.PreviewPath == null) throw new UsageException("--preview-views needs --preview P.png");
             if (o.OutputFolder != null && File.Exists(o.OutputFolder))
                 throw new UsageException($"--out {o.OutputFolder} is a file; it must be a folder (created if missing)");
             var shapes = ShapePaths.Expand(o.SourceShapes)
@@ -35,7 +36,7 @@ namespace ExpressionBasis.Pipeline
             q.ShapeFiles.AddRange(shapes);
             q.ShapeNames.AddRange(shapes.Select(ShapePaths.ShapeName));
             if (o.OutputFolder != null) q.Sinks.Add(ObjFilesSink.InFolder(o.OutputFolder, q.ShapeNames));
-            if (o.PreviewPath != null) q.Sinks.Add(new ContactSheetSink(o.PreviewPath));
+            if (o.PreviewPath != null) q.Sinks.Add(new ContactSheetSink(o.PreviewPath, o.PreviewViews));
             if (o.GltfPath != null) q.Sinks.Add(new GltfSink(o.GltfPath));
             if (o.ReportPath != null) q.Sinks.Add(new ReportSink(o.ReportPath));
             return q;

@@ -16,8 +16,10 @@ namespace ExpressionBasis.Pipeline
         public string ReportPath { get; set; }
         /// <summary>A glTF 2.0 file with the target and one morph target per expression.</summary>
         public string GltfPath { get; set; }
-        /// <summary>A PNG contact sheet: the source's neutral and expressions above the target's.</summary>
+        /// <summary>A PNG contact sheet: a grid of expressions, neutral first, the source's above the target's.</summary>
         public string PreviewPath { get; set; }
+        /// <summary>The contact sheet's views, side by side in each cell (none given: the front view).</summary>
+        public List<Output.ContactSheetView> PreviewViews { get; } = new List<Output.ContactSheetView>();
         /// <summary>Correspondence markers (different topologies).</summary>
         public string MarkersPath { get; set; }
         /// <summary>A saved triangle map (different topologies).</summary>
