@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.Text;
+using ExpressionBasis.IO;
 
 namespace ExpressionBasis.Json
 {
@@ -16,12 +17,17 @@ namespace ExpressionBasis.Json
     /// A small strict JSON parser into plain objects: Dictionary&lt;string, object&gt;,
     /// List&lt;object&gt;, double, string, bool, null. Hand-written for the same reason as
     /// <see cref="JsonWriter"/>: the core depends on Math.NET and CSparse only. Each value records
-    /// its line so that errors in marker files can say where.
+    /// its line so that errors in marker files can say where. Nesting is limited to
+    /// <see cref="MaxDepth"/> levels: the parser recurses, and 50,000 '[' overflowed the stack and
+    /// aborted the process (issue 7); the formats read here nest three deep.
     /// </summary>
     public sealed class JsonReader
     {
+        /// <summary>The deepest nesting of arrays and objects accepted.</summary>
+        public const int MaxDepth = 64;
+
         readonly string _s;
-        int _i, _line = 1;
+        int _i, _line = 1, _depth;
 
         /// <summary>Line of the start of each object and array, for messages.</summary>
         public Dictionary<object, int> Lines { get; } = new Dictionary<object, int>(ReferenceEqualityComparer.Instance);
@@ -34,7 +40,7 @@ namespace ExpressionBasis.Json
             r.Skip();
             var value = r.Value();
             r.Skip();
-            if (r._i < r._s.Length) throw new JsonException(r._line, $"unexpected '{r._s[r._i]}' after the JSON value");
+            if (r._i < r._s.Length) throw new JsonException(r._line, $"unexpected '{Excerpt.Of(r._s.AsSpan(r._i, 1))}' after the JSON value");
             lines = r.Lines;
             return value;
         }
@@ -53,7 +59,7 @@ namespace ExpressionBasis.Json
                 case 'n': Word("null"); return null;
                 default:
                     if (c == '-' || (c >= '0' && c <= '9')) return Number();
-                    throw new JsonException(_line, $"unexpected '{c}'");
+                    throw new JsonException(_line, $"unexpected '{Excerpt.Of(_s.AsSpan(_i, 1))}'");
             }
         }
 
@@ -61,9 +67,10 @@ namespace ExpressionBasis.Json
         {
             var o = new Dictionary<string, object>(StringComparer.Ordinal);
             Lines[o] = _line;
+            Enter();
             _i++;
             Skip();
-            if (Peek() == '}') { _i++; return o; }
+            if (Peek() == '}') { _i++; _depth--; return o; }
             while (true)
             {
                 Skip();
@@ -72,11 +79,12 @@ namespace ExpressionBasis.Json
                 Skip();
                 Expect(':');
                 Skip();
-                if (o.ContainsKey(key)) throw new JsonException(_line, $"property \"{key}\" appears twice");
+                if (o.ContainsKey(key)) throw new JsonException(_line, $"property \"{Excerpt.Of(key)}\" appears twice");
                 o[key] = Value();
                 Skip();
                 if (Peek() == ',') { _i++; continue; }
                 Expect('}');
+                _depth--;
                 return o;
             }
         }
@@ -85,9 +93,10 @@ namespace ExpressionBasis.Json
         {
             var a = new List<object>();
             Lines[a] = _line;
+            Enter();
             _i++;
             Skip();
-            if (Peek() == ']') { _i++; return a; }
+            if (Peek() == ']') { _i++; _depth--; return a; }
             while (true)
             {
                 Skip();
@@ -95,8 +104,15 @@ namespace ExpressionBasis.Json
                 Skip();
                 if (Peek() == ',') { _i++; continue; }
                 Expect(']');
+                _depth--;
                 return a;
             }
+        }
+
+        void Enter()
+        {
+            if (++_depth > MaxDepth)
+                throw new JsonException(_line, $"arrays and objects nested deeper than {MaxDepth} levels: not a file this program writes");
         }
 
         string String()
@@ -108,7 +124,7 @@ namespace ExpressionBasis.Json
                 if (_i >= _s.Length) throw new JsonException(_line, "unterminated string");
                 char c = _s[_i++];
                 if (c == '"') return sb.ToString();
-                if (c == '\n') throw new JsonException(_line, "line break inside a string");
+                if (c == '\n' || c == '\r') throw new JsonException(_line, "line break inside a string");
                 if (c != '\\') { sb.Append(c); continue; }
                 if (_i >= _s.Length) throw new JsonException(_line, "unterminated string");
                 char e = _s[_i++];
@@ -128,7 +144,7 @@ namespace ExpressionBasis.Json
                         sb.Append((char)u);
                         _i += 4;
                         break;
-                    default: throw new JsonException(_line, $"bad escape '\\{e}'");
+                    default: throw new JsonException(_line, $"bad escape '\\{Excerpt.Of(_s.AsSpan(_i - 1, 1))}'");
                 }
             }
         }
@@ -137,15 +153,15 @@ namespace ExpressionBasis.Json
         {
             int start = _i;
             while (_i < _s.Length && "+-0123456789.eE".IndexOf(_s[_i]) >= 0) _i++;
-            var token = _s.Substring(start, _i - start);
+            var token = _s.AsSpan(start, _i - start);
             if (!double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out double d) || double.IsInfinity(d))
-                throw new JsonException(_line, $"malformed number '{token}'");
+                throw new JsonException(_line, $"malformed number '{Excerpt.Of(token)}'");
             return d;
         }
 
         void Word(string w)
         {
-            if (string.CompareOrdinal(_s, _i, w, 0, w.Length) != 0) throw new JsonException(_line, $"unexpected '{_s[_i]}'");
+            if (string.CompareOrdinal(_s, _i, w, 0, w.Length) != 0) throw new JsonException(_line, $"unexpected '{Excerpt.Of(_s.AsSpan(_i, 1))}'");
             _i += w.Length;
         }
 
@@ -153,7 +169,7 @@ namespace ExpressionBasis.Json
 
         void Expect(char c)
         {
-            if (Peek() != c) throw new JsonException(_line, _i < _s.Length ? $"expected '{c}' but found '{_s[_i]}'" : $"expected '{c}' at end of file");
+            if (Peek() != c) throw new JsonException(_line, _i < _s.Length ? $"expected '{c}' but found '{Excerpt.Of(_s.AsSpan(_i, 1))}'" : $"expected '{c}' at end of file");
             _i++;
         }
 
@@ -162,7 +178,8 @@ namespace ExpressionBasis.Json
             while (_i < _s.Length)
             {
                 char c = _s[_i];
-                if (c == '\n') _line++;
+                // Line ends: LF, CRLF (counted at its LF) and a lone CR (old Mac files).
+                if (c == '\n' || (c == '\r' && (_i + 1 >= _s.Length || _s[_i + 1] != '\n'))) _line++;
                 else if (c != ' ' && c != '\t' && c != '\r' && c != '\uFEFF') break;
                 _i++;
             }
