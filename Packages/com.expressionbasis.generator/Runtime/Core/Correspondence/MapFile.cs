@@ -3,6 +3,7 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
 using ExpressionBasis.Geometry;
+using ExpressionBasis.IO;
 using ExpressionBasis.Json;
 
 namespace ExpressionBasis.Correspondence
@@ -122,13 +123,13 @@ namespace ExpressionBasis.Correspondence
             if (!(scale > 0)) throw new MarkerException(path, r.LineOf(a), "\"alignment.scale\" must be positive");
             var alignment = new SimilarityTransform(scale, new Mat3(rot[0], rot[1], rot[2], rot[3], rot[4], rot[5], rot[6], rot[7], rot[8]), new Vec3(tr[0], tr[1], tr[2]));
             var pairs = r.Object(r.Field(o, "pairs"), "\"pairs\"");
-            var ps = r.Indices(pairs, "source", source.Triangles);
-            var pt = r.Indices(pairs, "target", target.Triangles);
+            var ps = r.Indices(pairs, "source", source.Triangles, "pairs");
+            var pt = r.Indices(pairs, "target", target.Triangles, "pairs");
             if (ps.Length != pt.Length) throw new MarkerException(path, r.LineOf(pairs), "\"pairs.source\" and \"pairs.target\" differ in length");
             var vertices = r.Object(r.Field(o, "vertices"), "\"vertices\"");
-            var start = r.Indices(vertices, "start", int.MaxValue);
-            var sv = r.Indices(vertices, "source", source.Vertices);
-            var weight = r.Numbers(vertices, "weight", sv.Length);
+            var start = r.Indices(vertices, "start", int.MaxValue, "vertices");
+            var sv = r.Indices(vertices, "source", source.Vertices, "vertices");
+            var weight = r.Numbers(vertices, "weight", sv.Length, "vertices");
             if (start.Length != target.Vertices + 1 || start[0] != 0 || start[start.Length - 1] != sv.Length)
                 throw new MarkerException(path, r.LineOf(vertices), "\"vertices.start\" does not match the target's vertex count");
             for (int v = 0; v < target.Vertices; v++)
@@ -179,28 +180,46 @@ namespace ExpressionBasis.Correspondence
             public double Number(Dictionary<string, object> o, string key) =>
                 Field(o, key) is double d && !double.IsNaN(d) ? d : throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be a number");
 
-            public double[] Numbers(Dictionary<string, object> o, string key, int count)
+            /// <summary>An array of <paramref name="count"/> numbers; <paramref name="parent"/> (the
+            /// object that holds it, "vertices") helps name it in messages.</summary>
+            public double[] Numbers(Dictionary<string, object> o, string key, int count, string parent = null)
             {
-                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be an array of numbers");
-                if (list.Count != count) throw new MarkerException(_path, LineOf(list), $"\"{key}\" has {list.Count} numbers; {count} were expected");
+                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"{Name(key, parent)} must be an array of numbers");
+                if (list.Count != count) throw new MarkerException(_path, LineOf(list), $"{Name(key, parent)} has {list.Count} numbers; {count} were expected");
                 var d = new double[count];
                 for (int i = 0; i < count; i++)
-                    d[i] = list[i] is double x ? x : throw new MarkerException(_path, LineOf(list), $"\"{key}\"[{i}] is not a number");
+                    d[i] = list[i] is double x ? x : throw new MarkerException(_path, LineOf(list), $"{Name(key, parent, i)} is {Describe(list[i])}: not a number");
                 return d;
             }
 
-            public int[] Indices(Dictionary<string, object> o, string key, int limit)
+            public int[] Indices(Dictionary<string, object> o, string key, int limit, string parent = null)
             {
-                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be an array of indices");
+                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"{Name(key, parent)} must be an array of indices");
                 var d = new int[list.Count];
                 for (int i = 0; i < d.Length; i++)
                 {
                     if (!(list[i] is double x) || x != Math.Floor(x) || x < 0 || x >= limit)
-                        throw new MarkerException(_path, LineOf(list), $"\"{key}\"[{i}] is {list[i] ?? "null"}: not an index below {limit}");
+                        throw new MarkerException(_path, LineOf(list), $"{Name(key, parent, i)} is {Describe(list[i])}: not an index below {limit}");
                     d[i] = (int)x;
                 }
                 return d;
             }
+
+            /// <summary>"weight" in "vertices", "source"[3] in "pairs".</summary>
+            static string Name(string key, string parent, int index = -1) =>
+                $"\"{key}\"" + (index >= 0 ? $"[{index}]" : "") + (parent != null ? $" in \"{parent}\"" : "");
+
+            /// <summary>A JSON value as a message quotes it: strings shortened (<see cref="Excerpt"/>),
+            /// arrays and objects by kind, never their contents.</summary>
+            static string Describe(object v) => v switch
+            {
+                null => "null",
+                double d => Excerpt.Of(d.ToString("R", CultureInfo.InvariantCulture)),
+                string s => "\"" + Excerpt.Of(s) + "\"",
+                bool b => b ? "true" : "false",
+                List<object> _ => "an array",
+                _ => "an object",
+            };
 
             public MeshFingerprint Fingerprint(Dictionary<string, object> o, string key)
             {

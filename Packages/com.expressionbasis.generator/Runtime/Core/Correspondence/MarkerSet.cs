@@ -2,6 +2,7 @@ using System;
 using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
+using ExpressionBasis.IO;
 using ExpressionBasis.Json;
 
 namespace ExpressionBasis.Correspondence
@@ -111,7 +112,7 @@ namespace ExpressionBasis.Correspondence
             for (int i = 0; i < Pairs.Count; i++)
             {
                 var p = Pairs[i];
-                string label = p.Name != null ? $"pair {i + 1} (\"{p.Name}\")" : $"pair {i + 1}";
+                string label = p.Name != null ? $"pair {i + 1} (\"{Excerpt.Of(p.Name)}\")" : $"pair {i + 1}";
                 if (p.Source < 0 || p.Source >= sourceVertexCount)
                     problems.Add($"{label}: source vertex {p.Source} is out of range (the source has {sourceVertexCount} vertices, 0–{sourceVertexCount - 1})");
                 if (p.Target < 0 || p.Target >= targetVertexCount)
