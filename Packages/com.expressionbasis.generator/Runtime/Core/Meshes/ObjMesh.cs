@@ -60,10 +60,13 @@ namespace ExpressionBasis.Meshes
         public int FaceCount => FaceStart.Length - 1;
         public int TriangleCount => Triangles.Length / 3;
 
-        /// <summary>Reads an OBJ file; throws <see cref="ObjFormatException"/> naming file and line.</summary>
+        /// <summary>Reads an OBJ file; throws <see cref="ObjFormatException"/> naming file and line,
+        /// also for a vertex whose coordinates the solve cannot carry (<see cref="CoordinateRange"/>).</summary>
         public static ObjMesh Read(string path, bool keepLayout = true) => ObjReader.ReadFile(path, keepLayout);
 
-        /// <summary>Parses OBJ text; <paramref name="name"/> is used in messages.</summary>
+        /// <summary>Parses OBJ text; <paramref name="name"/> is used in messages. Any finite
+        /// coordinate is accepted (text built in code round-trips every double); files, the input
+        /// path, are read by <see cref="Read"/>, which also checks <see cref="CoordinateRange"/>.</summary>
         public static ObjMesh Parse(string text, string name, bool keepLayout = true) => ObjReader.Parse(text, name, keepLayout);
 
         /// <summary>A copy sharing everything but the positions (which are copied).</summary>

@@ -56,7 +56,10 @@ namespace ExpressionBasis.Meshes
             int charCount = Encoding.UTF8.GetCharCount(bytes, offset, length - offset);
             var chars = _chars != null && _chars.Length >= charCount ? _chars : (_chars = new char[Math.Max(charCount, 1 << 16)]);
             Encoding.UTF8.GetChars(bytes, offset, length - offset, chars, 0);
-            return Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout);
+            var positionLines = new List<int>();
+            var mesh = Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout, positionLines);
+            CoordinateRange.Check(mesh, path, positionLines);
+            return mesh;
         }
 
         static void CheckNotBinary(byte[] bytes, int length, string name)
@@ -72,9 +75,10 @@ namespace ExpressionBasis.Meshes
             }
         }
 
-        public static ObjMesh Parse(string text, string name, bool keepLayout) => Parse(text.AsMemory(), name, keepLayout);
+        public static ObjMesh Parse(string text, string name, bool keepLayout) => Parse(text.AsMemory(), name, keepLayout, null);
 
-        static ObjMesh Parse(ReadOnlyMemory<char> memory, string name, bool keepLayout)
+        /// <summary><paramref name="positionLines"/>, when given, receives each `v` line's number.</summary>
+        static ObjMesh Parse(ReadOnlyMemory<char> memory, string name, bool keepLayout, List<int> positionLines)
         {
             var text = memory.Span;
             if (text.IndexOf('\0') >= 0)
@@ -119,7 +123,7 @@ namespace ExpressionBasis.Meshes
                 logical = joined.ToString();
                 span = logical.AsSpan();
             Parsed:
-                ParseLine(span, logical, name, startLine, b, layout, pending);
+                ParseLine(span, logical, name, startLine, b, layout, pending, positionLines);
             }
 
             if (b.PositionCount == 0)
@@ -149,7 +153,7 @@ namespace ExpressionBasis.Meshes
         }
 
         static void ParseLine(ReadOnlySpan<char> line, string logical, string name, int lineNo, ObjMeshBuilder b,
-                              List<ObjLine> layout, List<(int, int, char)> pending)
+                              List<ObjLine> layout, List<(int, int, char)> pending, List<int> positionLines)
         {
             var rest = line.TrimStart();
             if (rest.Length == 0 || rest[0] == '#')
@@ -170,6 +174,7 @@ namespace ExpressionBasis.Meshes
                 double z = ReadNumber(ref rest, name, lineNo, "vertex position z");
                 var extra = rest.Trim(); // the writer puts back the one space before it
                 layout?.Add(new ObjLine(ObjLineKind.Position, b.PositionCount, extra.Length > 0 ? extra.ToString() : null));
+                positionLines?.Add(lineNo);
                 b.AddPosition(new Vec3(x, y, z));
             }
             else if (keyword.SequenceEqual("vt".AsSpan()))

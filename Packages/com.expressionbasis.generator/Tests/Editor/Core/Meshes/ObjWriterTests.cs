@@ -363,7 +363,9 @@ namespace ExpressionBasis.Tests.Meshes
                     var raw = System.IO.File.ReadAllText(path);
                     foreach (var line in raw.Split('\n').Where(l => l.StartsWith("v ") || l.StartsWith("vn ") || l.StartsWith("vt ")))
                         Assert.That(line, Does.Not.Contain(","), line);
-                    var back = ObjMesh.Read(path);
+                    // Parsed from the file's text: ObjMesh.Read would refuse these awkward doubles
+                    // (up to ±double.MaxValue) as coordinates no solve can carry (CoordinateRange).
+                    var back = ObjMesh.Parse(raw, path);
                     for (int i = 0; i < positions.Length; i++)
                         for (int j = 0; j < 3; j++)
                             ObjTestSupport.AssertSameBits(positions[i][j], back.Positions[i][j], $"v{i}[{j}] under {culture}");

@@ -1,0 +1,131 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Meshes
+{
+    /// <summary>
+    /// The coordinates an input mesh may have: what the solve can carry (issue 7: a target with
+    /// `v 1e200 0 0` ended in Math.NET's "algorithm failed to converge", one with 1e150 gave outputs
+    /// near 1e148 and exit 0). <see cref="ObjMesh.Read"/> checks every file it reads, naming the
+    /// file and the vertex's line.
+    /// <list type="bullet">
+    /// <item>|coordinate| ≤ <see cref="MaxMagnitude"/> (1e100): the alignment and the solve form
+    /// squares and products of coordinates, which overflow from about 1e154 (a whole mesh scaled
+    /// by 1e200 failed to converge). No real mesh comes near: the observable universe is 5e61
+    /// Planck lengths.</item>
+    /// <item>|coordinate| ≤ <see cref="MaxEdgeRatio"/> (1e15) × the median edge length of the
+    /// faces. At 1e15 edges from the origin a double's spacing is a fifth of an edge, so such a
+    /// vertex, or a mesh so far away, cannot be told from its neighbours: the coordinate is a
+    /// misplaced vertex or a wrong unit. The raw coordinate is measured (not the distance from a
+    /// centre) because precision is lost at the coordinate, wherever the mesh's centre is; a mesh
+    /// in metres, kilometres or far from the origin passes unless its edges drown in rounding.
+    /// The median is robust: a few stray vertices do not move it; an unused stray vertex within
+    /// 1e15 edges passes. Zero-length edges are left out of the median (a mesh with many
+    /// collapsed faces keeps its scale); a mesh whose edges are all zero gets no relative check
+    /// (the solve's degeneracy checks say what is wrong with it).</item>
+    /// </list>
+    /// Non-finite numbers never get this far: the reader refuses them.
+    /// </summary>
+    public static class CoordinateRange
+    {
+        public const double MaxMagnitude = 1e100;
+        public const double MaxEdgeRatio = 1e15;
+
+        /// <summary>The median length of the faces' edges (each polygon's sides, shared edges
+        /// counted from both faces), leaving out zero lengths; 0 when every edge has length 0.</summary>
+        public static double MedianEdgeLength(ObjMesh mesh)
+        {
+            var p = mesh.Positions;
+            var lengths = new double[mesh.CornerPosition.Length];
+            int n = 0;
+            for (int f = 0; f < mesh.FaceCount; f++)
+            {
+                int a = mesh.FaceStart[f], e = mesh.FaceStart[f + 1];
+                for (int c = a; c < e; c++)
+                {
+                    double l = Distance(p[mesh.CornerPosition[c]], p[mesh.CornerPosition[c + 1 < e ? c + 1 : a]]);
+                    if (l > 0) lengths[n++] = l;
+                }
+            }
+            return n == 0 ? 0 : Select(lengths, n, n / 2);
+        }
+
+        /// <summary>Throws <see cref="ObjFormatException"/> for the first vertex (in file order)
+        /// out of range; <paramref name="lines"/>[i] is vertex i's line in <paramref name="file"/>.</summary>
+        internal static void Check(ObjMesh mesh, string file, IReadOnlyList<int> lines)
+        {
+            var p = mesh.Positions;
+            for (int i = 0; i < p.Length; i++)
+            {
+                double c = Largest(p[i]);
+                if (Math.Abs(c) > MaxMagnitude)
+                    throw new ObjFormatException(file, Line(lines, i),
+                        $"vertex coordinate {Format(c)} is beyond ±1e100: more than the solve can carry (it multiplies coordinates, which would overflow)");
+            }
+            double median = MedianEdgeLength(mesh);
+            if (median == 0) return;
+            double limit = MaxEdgeRatio * median;
+            for (int i = 0; i < p.Length; i++)
+            {
+                double c = Largest(p[i]);
+                if (Math.Abs(c) > limit)
+                    throw new ObjFormatException(file, Line(lines, i),
+                        $"vertex coordinate {Format(c)} is {(Math.Abs(c) / median).ToString("G3", CultureInfo.InvariantCulture)} times the mesh's median edge length " +
+                        $"({median.ToString("G6", CultureInfo.InvariantCulture)}); the solve carries coordinates up to 1e15 times it, where a double still resolves an edge: " +
+                        "is this vertex misplaced, or the unit wrong?");
+            }
+        }
+
+        static int Line(IReadOnlyList<int> lines, int i) => lines != null && i < lines.Count ? lines[i] : 0;
+
+        static string Format(double c) => c.ToString("G6", CultureInfo.InvariantCulture);
+
+        /// <summary>The coordinate of largest magnitude, with its sign.</summary>
+        static double Largest(Vec3 v)
+        {
+            double c = v.X;
+            if (Math.Abs(v.Y) > Math.Abs(c)) c = v.Y;
+            if (Math.Abs(v.Z) > Math.Abs(c)) c = v.Z;
+            return c;
+        }
+
+        /// <summary>|a − b| without overflow or underflow of the squares.</summary>
+        static double Distance(Vec3 a, Vec3 b)
+        {
+            double x = Math.Abs(a.X - b.X), y = Math.Abs(a.Y - b.Y), z = Math.Abs(a.Z - b.Z);
+            double m = Math.Max(x, Math.Max(y, z));
+            if (m == 0 || double.IsInfinity(m)) return m;
+            x /= m; y /= m; z /= m;
+            return m * Math.Sqrt(x * x + y * y + z * z);
+        }
+
+        /// <summary>The k-th smallest of a[0..n) (Hoare's selection, reordering a; a file made
+        /// to defeat the pivot choice falls back to a sort after 64 rounds, so never quadratic).</summary>
+        static double Select(double[] a, int n, int k)
+        {
+            int lo = 0, hi = n - 1;
+            for (int round = 0; lo < hi; round++)
+            {
+                if (round == 64)
+                {
+                    Array.Sort(a, lo, hi - lo + 1);
+                    return a[k];
+                }
+                double pivot = a[lo + (hi - lo) / 2];
+                int i = lo, j = hi;
+                while (i <= j)
+                {
+                    while (a[i] < pivot) i++;
+                    while (a[j] > pivot) j--;
+                    if (i <= j) { double t = a[i]; a[i] = a[j]; a[j] = t; i++; j--; }
+                }
+                if (k <= j) hi = j;
+                else if (k >= i) lo = i;
+                else return a[k];
+            }
+            return a[k];
+        }
+    }
+}
