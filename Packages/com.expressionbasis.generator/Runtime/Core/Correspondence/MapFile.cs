@@ -5,6 +5,7 @@ using System.IO;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.IO;
 using ExpressionBasis.Json;
+using ExpressionBasis.Meshes;
 
 namespace ExpressionBasis.Correspondence
 {
@@ -117,15 +118,25 @@ namespace ExpressionBasis.Correspondence
             if (!t.Equals(target))
                 throw new MarkerException(path, 0, $"was made for a target of {t.Vertices} vertices and {t.Triangles} triangles (topology {t.HashHex}); this target has {target.Vertices} and {target.Triangles} ({target.HashHex})");
             var a = r.Object(r.Field(o, "alignment"), "\"alignment\"");
-            var rot = r.Numbers(a, "rotation", 9);
-            var tr = r.Numbers(a, "translation", 3);
+            var rot = r.Numbers(a, "rotation", 9, "alignment");
+            var tr = r.Numbers(a, "translation", 3, "alignment");
             double scale = r.Number(a, "scale");
-            if (!(scale > 0)) throw new MarkerException(path, r.LineOf(a), "\"alignment.scale\" must be positive");
-            var alignment = new SimilarityTransform(scale, new Mat3(rot[0], rot[1], rot[2], rot[3], rot[4], rot[5], rot[6], rot[7], rot[8]), new Vec3(tr[0], tr[1], tr[2]));
+            // A similarity p ↦ s R p + t as the fit makes it: s positive (and its inverse finite),
+            // R a rotation, t a coordinate. A tampered map (R of nine zeros, or of 1e300) was taken
+            // and gave outputs half a unit off, or a failure that named no file (issue 7).
+            if (!(scale > 0) || double.IsInfinity(scale) || double.IsInfinity(1 / scale))
+                throw new MarkerException(path, r.LineOf(a), $"\"alignment.scale\" is {Describe(scale)}: it must be positive and finite");
+            var rotation = new Mat3(rot[0], rot[1], rot[2], rot[3], rot[4], rot[5], rot[6], rot[7], rot[8]);
+            CheckRotation(path, r.LineOf(a["rotation"]), rotation);
+            foreach (var x in tr)
+                if (!(Math.Abs(x) <= CoordinateRange.MaxMagnitude))
+                    throw new MarkerException(path, r.LineOf(a["translation"]), $"\"alignment.translation\" has {Describe(x)}: beyond ±1e100, more than the solve can carry");
+            var alignment = new SimilarityTransform(scale, rotation, new Vec3(tr[0], tr[1], tr[2]));
             var pairs = r.Object(r.Field(o, "pairs"), "\"pairs\"");
             var ps = r.Indices(pairs, "source", source.Triangles, "pairs");
             var pt = r.Indices(pairs, "target", target.Triangles, "pairs");
             if (ps.Length != pt.Length) throw new MarkerException(path, r.LineOf(pairs), "\"pairs.source\" and \"pairs.target\" differ in length");
+            if (ps.Length == 0) throw new MarkerException(path, r.LineOf(pairs), "\"pairs\" is empty: the map pairs no triangles, so no expression could reach the target");
             var vertices = r.Object(r.Field(o, "vertices"), "\"vertices\"");
             var start = r.Indices(vertices, "start", int.MaxValue, "vertices");
             var sv = r.Indices(vertices, "source", source.Vertices, "vertices");
@@ -144,6 +155,9 @@ namespace ExpressionBasis.Correspondence
                 if (start[v + 1] > start[v] && Math.Abs(sum - 1) > 1e-6) throw new MarkerException(path, r.LineOf(vertices), $"the weights of target vertex {v} sum to {sum.ToString(CultureInfo.InvariantCulture)}, not 1");
             }
             var flat = r.Numbers(o, "deformedSource", 3 * source.Vertices);
+            for (int i = 0; i < flat.Length; i++)
+                if (!(Math.Abs(flat[i]) <= CoordinateRange.MaxMagnitude))
+                    throw new MarkerException(path, r.LineOf(o["deformedSource"]), $"\"deformedSource\"[{i}] is {Describe(flat[i])}: beyond ±1e100, more than the solve can carry");
             var deformed = new Vec3[source.Vertices];
             for (int i = 0; i < deformed.Length; i++) deformed[i] = new Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
             return new MeshCorrespondence
@@ -157,6 +171,25 @@ namespace ExpressionBasis.Correspondence
                 PropagatedTriangles = o.TryGetValue("propagatedTriangles", out var prop) && prop is double d ? (int)d : 0,
             };
         }
+
+        /// <summary>‖RᵀR − I‖ (Frobenius) at most this: a rotation written by the fit and read back
+        /// is orthonormal to about 1e-15; relative, as R's entries are of order 1.</summary>
+        public const double RotationTolerance = 1e-6;
+
+        /// <summary>Refuses a rotation that is not one: RᵀR = I within <see cref="RotationTolerance"/>
+        /// and det R = +1 (−1 would mirror the source).</summary>
+        static void CheckRotation(string path, int line, Mat3 r)
+        {
+            var error = r.Transpose() * r - Mat3.Identity;
+            double off = Math.Sqrt(error.FrobeniusSquared);
+            if (!(off <= RotationTolerance))
+                throw new MarkerException(path, line, $"\"alignment.rotation\" is not a rotation: ‖RᵀR − I‖ = {Describe(off)} (at most {RotationTolerance.ToString("R", CultureInfo.InvariantCulture)} for an orthonormal matrix); the map was changed after it was written");
+            double det = r.Determinant;
+            if (!(det > 0))
+                throw new MarkerException(path, line, $"\"alignment.rotation\" has determinant {Describe(det)}: a reflection, not a rotation; the map was changed after it was written");
+        }
+
+        static string Describe(double d) => d.ToString("G6", CultureInfo.InvariantCulture);
 
         /// <summary>Typed access to the parsed JSON, each failure naming the field and its line.</summary>
         sealed class Fields
