@@ -4,6 +4,7 @@ using System.Globalization;
 using System.IO;
 using System.Text;
 using ExpressionBasis.Geometry;
+using ExpressionBasis.IO;
 
 namespace ExpressionBasis.Meshes
 {
@@ -227,7 +228,7 @@ namespace ExpressionBasis.Meshes
                 int n = pn.Length > 0 ? ResolveIndex(pn, b.NormalCount, name, lineNo, 'n', token, pending) : -1;
                 if (hasT == null) { hasT = t >= 0; hasN = n >= 0; }
                 else if (hasT != (t >= 0) || hasN != (n >= 0))
-                    throw new ObjFormatException(name, lineNo, $"face corner '{token.ToString()}' uses another index form than the face's first corner");
+                    throw new ObjFormatException(name, lineNo, $"face corner '{Excerpt.Of(token)}' uses another index form than the face's first corner");
                 b.AddCorner(v, t, n);
                 corners++;
             }
@@ -240,15 +241,15 @@ namespace ExpressionBasis.Meshes
                                 ReadOnlySpan<char> token, List<(int, int, char)> pending)
         {
             if (!int.TryParse(s, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int i))
-                throw new ObjFormatException(name, lineNo, $"malformed {KindName(kind)} index '{s.ToString()}' in face corner '{token.ToString()}'");
+                throw new ObjFormatException(name, lineNo, $"malformed {KindName(kind)} index '{Excerpt.Of(s)}' in face corner '{Excerpt.Of(token)}'");
             if (i == 0)
-                throw new ObjFormatException(name, lineNo, $"{KindName(kind)} index 0 in face corner '{token.ToString()}': OBJ indices start at 1 (or count back from -1)");
+                throw new ObjFormatException(name, lineNo, $"{KindName(kind)} index 0 in face corner '{Excerpt.Of(token)}': OBJ indices start at 1 (or count back from -1)");
             if (i < 0)
             {
                 int r = countSoFar + i;
                 if (r < 0)
                     throw new ObjFormatException(name, lineNo,
-                        $"relative {KindName(kind)} index {i} in face corner '{token.ToString()}' reaches before the first {KindName(kind)} ({countSoFar} defined so far)");
+                        $"relative {KindName(kind)} index {i} in face corner '{Excerpt.Of(token)}' reaches before the first {KindName(kind)} ({countSoFar} defined so far)");
                 return r;
             }
             if (i > countSoFar) pending.Add((i - 1, lineNo, kind));
@@ -335,9 +336,9 @@ namespace ExpressionBasis.Meshes
                 throw new ObjFormatException(name, lineNo, $"missing {what}");
             if (!TryParseFast(token, out double value) &&
                 !double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out value))
-                throw new ObjFormatException(name, lineNo, $"malformed number '{token.ToString()}' in {what}");
+                throw new ObjFormatException(name, lineNo, $"malformed number '{Excerpt.Of(token)}' in {what}");
             if (double.IsNaN(value) || double.IsInfinity(value))
-                throw new ObjFormatException(name, lineNo, $"{what} is '{token.ToString()}': numbers must be finite");
+                throw new ObjFormatException(name, lineNo, $"{what} is '{Excerpt.Of(token)}': numbers must be finite");
             return value;
         }
     }
