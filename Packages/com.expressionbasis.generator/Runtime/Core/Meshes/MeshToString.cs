@@ -11,6 +11,7 @@ namespace ExpressionBasis.Meshes
     /// quads), UVs, groups, materials and comments come back as they were; normals are recomputed
     /// from the new positions if the template had them. Numbers print with the invariant culture
     /// in their shortest round-trip form, so parse → write → parse gives back the same doubles.
+    /// Every line ends in LF, whatever the template's line ends were (LF, CRLF or a lone CR).
     /// </summary>
     public static class MeshToString
     {

@@ -70,7 +70,7 @@ namespace ExpressionBasis.Meshes
             {
                 byte b = bytes[i];
                 if (b >= 0x20) continue;
-                if (b == (byte)'\n') line++;
+                if (b == (byte)'\n' || (b == (byte)'\r' && (i + 1 >= length || bytes[i + 1] != (byte)'\n'))) line++;
                 else if (b != (byte)'\t' && b != (byte)'\r' && b != 0x0C)
                     throw new ObjFormatException(name, line, $"binary data (byte 0x{b:X2} at offset {i}): not an OBJ text file");
             }
@@ -101,10 +101,16 @@ namespace ExpressionBasis.Meshes
                 bool continued;
                 do
                 {
-                    int end = text.Slice(pos).IndexOf('\n');
-                    end = end < 0 ? text.Length : pos + end;
+                    // A line ends at LF, CRLF or a lone CR (classic Mac OS files, which read as one
+                    // line, "no faces", before issue 7); next is where the following line starts.
+                    int end = text.Slice(pos).IndexOfAny('\n', '\r'), next;
+                    if (end < 0) { end = text.Length; next = end + 1; }
+                    else
+                    {
+                        end += pos;
+                        next = text[end] == '\r' && end + 1 < text.Length && text[end + 1] == '\n' ? end + 2 : end + 1;
+                    }
                     int stop = end;
-                    if (stop > pos && text[stop - 1] == '\r') stop--;
                     lineNo++;
                     continued = stop > pos && text[stop - 1] == '\\';
                     if (continued || joined.Length > 0)
@@ -116,10 +122,10 @@ namespace ExpressionBasis.Meshes
                     {
                         logical = null;
                         span = text.Slice(pos, stop - pos);
-                        pos = end + 1;
+                        pos = next;
                         goto Parsed;
                     }
-                    pos = end + 1;
+                    pos = next;
                 } while (continued && pos <= text.Length);
                 logical = joined.ToString();
                 span = logical.AsSpan();
@@ -149,7 +155,8 @@ namespace ExpressionBasis.Meshes
         static int LineOf(ReadOnlySpan<char> text, int offset)
         {
             int line = 1;
-            for (int i = 0; i < offset; i++) if (text[i] == '\n') line++;
+            for (int i = 0; i < offset; i++)
+                if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.Length || text[i + 1] != '\n'))) line++;
             return line;
         }
 
