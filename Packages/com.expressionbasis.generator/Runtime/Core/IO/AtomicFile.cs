@@ -1,22 +1,21 @@
 using System;
 using System.IO;
-using System.Text;
 
 namespace ExpressionBasis.IO
 {
     /// <summary>Outputs are written whole or not at all: to a temporary file beside the target,
-    /// then renamed over it, so a crash or a cancel never leaves half a file.</summary>
+    /// then renamed over it, so a crash or a cancel never leaves half a file. Text is UTF-8
+    /// without a byte-order mark; bytes that a reader kept because they were not UTF-8
+    /// (<see cref="RawUtf8"/>) are written back as they were.</summary>
     public static class AtomicFile
     {
-        static readonly Encoding Utf8NoBom = new UTF8Encoding(false);
-
         public static void WriteAllText(string path, string text) => Write(path, w => w.Write(text));
 
         /// <summary>Streams the content through a writer into the temporary file, then renames it.</summary>
         public static void Write(string path, Action<TextWriter> write) => Commit(path, temp =>
         {
             using (var stream = new FileStream(temp, FileMode.CreateNew, FileAccess.Write, FileShare.None, 1 << 16))
-            using (var writer = new StreamWriter(stream, Utf8NoBom, 1 << 16))
+            using (var writer = new StreamWriter(stream, RawUtf8.Encoding, 1 << 16))
                 write(writer);
         });
 

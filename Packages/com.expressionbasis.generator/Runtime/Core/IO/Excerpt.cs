@@ -8,7 +8,7 @@ namespace ExpressionBasis.IO
     /// What an error message quotes of a token from a file: at most <see cref="MaxLength"/>
     /// characters, then "… (N characters)". A file can hold a 200 MB "number"; echoed whole, the
     /// message alone took 200–400 MB on stderr and gigabytes of memory (issue 7). Bytes that were
-    /// not UTF-8 (kept as U+DC80–U+DCFF) show as \xHH and control characters as \uHHHH, so a
+    /// not UTF-8 (<see cref="RawUtf8"/>) show as \xHH and control characters as \uHHHH, so a
     /// message is always one printable line.
     /// </summary>
     public static class Excerpt
@@ -26,8 +26,7 @@ namespace ExpressionBasis.IO
             for (int i = 0; i < keep; i++)
             {
                 char c = text[i];
-                if (c >= '\uDC80' && c <= '\uDCFF') // a byte that was not UTF-8, as IO.RawUtf8 keeps it
-                    sb.Append("\\x").Append(((int)c - 0xDC00).ToString("X2", CultureInfo.InvariantCulture));
+                if (RawUtf8.IsRawByte(c)) sb.Append("\\x").Append(((int)c - 0xDC00).ToString("X2", CultureInfo.InvariantCulture));
                 else if (c < 0x20 || c == 0x7F || (char.IsSurrogate(c) && !IsPaired(text, i)))
                     sb.Append("\\u").Append(((int)c).ToString("X4", CultureInfo.InvariantCulture));
                 else sb.Append(c);

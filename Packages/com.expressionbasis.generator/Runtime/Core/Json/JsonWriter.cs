@@ -88,8 +88,17 @@ namespace ExpressionBasis.Json
         void AppendString(string s)
         {
             _sb.Append('"');
-            foreach (char c in s)
+            for (int i = 0; i < s.Length; i++)
             {
+                char c = s[i];
+                // A lone surrogate (such as a byte that was not UTF-8, see IO.RawUtf8) is written
+                // as an escape: the file stays valid UTF-8 and reads back to the same string.
+                if (char.IsSurrogate(c) && !(char.IsHighSurrogate(c) && i + 1 < s.Length && char.IsLowSurrogate(s[i + 1])))
+                {
+                    if (char.IsLowSurrogate(c) && i > 0 && char.IsHighSurrogate(s[i - 1])) { _sb.Append(c); continue; }
+                    _sb.Append("\\u").Append(((int)c).ToString("x4", CultureInfo.InvariantCulture));
+                    continue;
+                }
                 switch (c)
                 {
                     case '"': _sb.Append("\\\""); break;

@@ -28,12 +28,15 @@ namespace ExpressionBasis.Meshes
         public void AddTexCoord(double u, double v) { _texCoords.Add(u); _texCoords.Add(v); }
         public void AddNormal(Vec3 n) => _normals.Add(n);
 
+        /// <summary>Materials are told apart by the name as read (bytes that were not UTF-8 kept,
+        /// see IO.RawUtf8) and listed in <see cref="ObjMesh.Materials"/> as valid Unicode (each such
+        /// byte U+FFFD), since those names go into glTF and Unity.</summary>
         public void UseMaterial(string name)
         {
             if (!_materialIndex.TryGetValue(name, out int i))
             {
                 i = _materials.Count;
-                _materials.Add(name);
+                _materials.Add(ExpressionBasis.IO.RawUtf8.Displayable(name));
                 _materialIndex.Add(name, i);
             }
             _currentMaterial = i;

@@ -12,7 +12,9 @@ namespace ExpressionBasis.Meshes
     /// Wavefront OBJ reader. Reads v, vt, vn and f (every index form: v, v/vt, v//vn, v/vt/vn,
     /// negative indices, triangles, quads, n-gons) and keeps every other statement (o, g, s,
     /// usemtl, mtllib, comments) for writing back. Numbers are parsed with the invariant culture
-    /// whatever the thread's culture. Hand-written: no NuGet OBJ parser keeps the file's layout for
+    /// whatever the thread's culture. Text is UTF-8; bytes that are not (a Latin-1 comment) are
+    /// kept as <see cref="IO.RawUtf8"/> stand-ins, so that the writer gives them back as they were.
+    /// Hand-written: no NuGet OBJ parser keeps the file's layout for
     /// round-tripping, and the ICT head's 59 files must parse in well under a second.
     /// </summary>
     internal static class ObjReader
@@ -54,9 +56,10 @@ namespace ExpressionBasis.Meshes
             }
             CheckNotBinary(bytes, length, path);
             int offset = length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
-            int charCount = Encoding.UTF8.GetCharCount(bytes, offset, length - offset);
-            var chars = _chars != null && _chars.Length >= charCount ? _chars : (_chars = new char[Math.Max(charCount, 1 << 16)]);
-            Encoding.UTF8.GetChars(bytes, offset, length - offset, chars, 0);
+            // Bytes that are not UTF-8 (a Latin-1 comment, a Shift-JIS group name) are kept as
+            // RawUtf8's stand-in chars, so the writer gives them back byte for byte.
+            int charCount = RawUtf8.Decode(bytes, offset, length - offset, ref _chars);
+            var chars = _chars;
             var positionLines = new List<int>();
             var mesh = Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout, positionLines);
             CoordinateRange.Check(mesh, path, positionLines);
