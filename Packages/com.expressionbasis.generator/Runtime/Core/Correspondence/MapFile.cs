@@ -3,7 +3,9 @@ using System.Collections.Generic;
 using System.Globalization;
 using System.IO;
 using ExpressionBasis.Geometry;
+using ExpressionBasis.IO;
 using ExpressionBasis.Json;
+using ExpressionBasis.Meshes;
 
 namespace ExpressionBasis.Correspondence
 {
@@ -116,19 +118,29 @@ namespace ExpressionBasis.Correspondence
             if (!t.Equals(target))
                 throw new MarkerException(path, 0, $"was made for a target of {t.Vertices} vertices and {t.Triangles} triangles (topology {t.HashHex}); this target has {target.Vertices} and {target.Triangles} ({target.HashHex})");
             var a = r.Object(r.Field(o, "alignment"), "\"alignment\"");
-            var rot = r.Numbers(a, "rotation", 9);
-            var tr = r.Numbers(a, "translation", 3);
+            var rot = r.Numbers(a, "rotation", 9, "alignment");
+            var tr = r.Numbers(a, "translation", 3, "alignment");
             double scale = r.Number(a, "scale");
-            if (!(scale > 0)) throw new MarkerException(path, r.LineOf(a), "\"alignment.scale\" must be positive");
-            var alignment = new SimilarityTransform(scale, new Mat3(rot[0], rot[1], rot[2], rot[3], rot[4], rot[5], rot[6], rot[7], rot[8]), new Vec3(tr[0], tr[1], tr[2]));
+            // A similarity p ↦ s R p + t as the fit makes it: s positive (and its inverse finite),
+            // R a rotation, t a coordinate. A tampered map (R of nine zeros, or of 1e300) was taken
+            // and gave outputs half a unit off, or a failure that named no file (issue 7).
+            if (!(scale > 0) || double.IsInfinity(scale) || double.IsInfinity(1 / scale))
+                throw new MarkerException(path, r.LineOf(a), $"\"alignment.scale\" is {Describe(scale)}: it must be positive and finite");
+            var rotation = new Mat3(rot[0], rot[1], rot[2], rot[3], rot[4], rot[5], rot[6], rot[7], rot[8]);
+            CheckRotation(path, r.LineOf(a["rotation"]), rotation);
+            foreach (var x in tr)
+                if (!(Math.Abs(x) <= CoordinateRange.MaxMagnitude))
+                    throw new MarkerException(path, r.LineOf(a["translation"]), $"\"alignment.translation\" has {Describe(x)}: beyond ±1e100, more than the solve can carry");
+            var alignment = new SimilarityTransform(scale, rotation, new Vec3(tr[0], tr[1], tr[2]));
             var pairs = r.Object(r.Field(o, "pairs"), "\"pairs\"");
-            var ps = r.Indices(pairs, "source", source.Triangles);
-            var pt = r.Indices(pairs, "target", target.Triangles);
+            var ps = r.Indices(pairs, "source", source.Triangles, "pairs");
+            var pt = r.Indices(pairs, "target", target.Triangles, "pairs");
             if (ps.Length != pt.Length) throw new MarkerException(path, r.LineOf(pairs), "\"pairs.source\" and \"pairs.target\" differ in length");
+            if (ps.Length == 0) throw new MarkerException(path, r.LineOf(pairs), "\"pairs\" is empty: the map pairs no triangles, so no expression could reach the target");
             var vertices = r.Object(r.Field(o, "vertices"), "\"vertices\"");
-            var start = r.Indices(vertices, "start", int.MaxValue);
-            var sv = r.Indices(vertices, "source", source.Vertices);
-            var weight = r.Numbers(vertices, "weight", sv.Length);
+            var start = r.Indices(vertices, "start", int.MaxValue, "vertices");
+            var sv = r.Indices(vertices, "source", source.Vertices, "vertices");
+            var weight = r.Numbers(vertices, "weight", sv.Length, "vertices");
             if (start.Length != target.Vertices + 1 || start[0] != 0 || start[start.Length - 1] != sv.Length)
                 throw new MarkerException(path, r.LineOf(vertices), "\"vertices.start\" does not match the target's vertex count");
             for (int v = 0; v < target.Vertices; v++)
@@ -143,6 +155,9 @@ namespace ExpressionBasis.Correspondence
                 if (start[v + 1] > start[v] && Math.Abs(sum - 1) > 1e-6) throw new MarkerException(path, r.LineOf(vertices), $"the weights of target vertex {v} sum to {sum.ToString(CultureInfo.InvariantCulture)}, not 1");
             }
             var flat = r.Numbers(o, "deformedSource", 3 * source.Vertices);
+            for (int i = 0; i < flat.Length; i++)
+                if (!(Math.Abs(flat[i]) <= CoordinateRange.MaxMagnitude))
+                    throw new MarkerException(path, r.LineOf(o["deformedSource"]), $"\"deformedSource\"[{i}] is {Describe(flat[i])}: beyond ±1e100, more than the solve can carry");
             var deformed = new Vec3[source.Vertices];
             for (int i = 0; i < deformed.Length; i++) deformed[i] = new Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
             return new MeshCorrespondence
@@ -156,6 +171,25 @@ namespace ExpressionBasis.Correspondence
                 PropagatedTriangles = o.TryGetValue("propagatedTriangles", out var prop) && prop is double d ? (int)d : 0,
             };
         }
+
+        /// <summary>‖RᵀR − I‖ (Frobenius) at most this: a rotation written by the fit and read back
+        /// is orthonormal to about 1e-15; relative, as R's entries are of order 1.</summary>
+        public const double RotationTolerance = 1e-6;
+
+        /// <summary>Refuses a rotation that is not one: RᵀR = I within <see cref="RotationTolerance"/>
+        /// and det R = +1 (−1 would mirror the source).</summary>
+        static void CheckRotation(string path, int line, Mat3 r)
+        {
+            var error = r.Transpose() * r - Mat3.Identity;
+            double off = Math.Sqrt(error.FrobeniusSquared);
+            if (!(off <= RotationTolerance))
+                throw new MarkerException(path, line, $"\"alignment.rotation\" is not a rotation: ‖RᵀR − I‖ = {Describe(off)} (at most {RotationTolerance.ToString("R", CultureInfo.InvariantCulture)} for an orthonormal matrix); the map was changed after it was written");
+            double det = r.Determinant;
+            if (!(det > 0))
+                throw new MarkerException(path, line, $"\"alignment.rotation\" has determinant {Describe(det)}: a reflection, not a rotation; the map was changed after it was written");
+        }
+
+        static string Describe(double d) => d.ToString("G6", CultureInfo.InvariantCulture);
 
         /// <summary>Typed access to the parsed JSON, each failure naming the field and its line.</summary>
         sealed class Fields
@@ -179,28 +213,46 @@ namespace ExpressionBasis.Correspondence
             public double Number(Dictionary<string, object> o, string key) =>
                 Field(o, key) is double d && !double.IsNaN(d) ? d : throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be a number");
 
-            public double[] Numbers(Dictionary<string, object> o, string key, int count)
+            /// <summary>An array of <paramref name="count"/> numbers; <paramref name="parent"/> (the
+            /// object that holds it, "vertices") helps name it in messages.</summary>
+            public double[] Numbers(Dictionary<string, object> o, string key, int count, string parent = null)
             {
-                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be an array of numbers");
-                if (list.Count != count) throw new MarkerException(_path, LineOf(list), $"\"{key}\" has {list.Count} numbers; {count} were expected");
+                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"{Name(key, parent)} must be an array of numbers");
+                if (list.Count != count) throw new MarkerException(_path, LineOf(list), $"{Name(key, parent)} has {list.Count} numbers; {count} were expected");
                 var d = new double[count];
                 for (int i = 0; i < count; i++)
-                    d[i] = list[i] is double x ? x : throw new MarkerException(_path, LineOf(list), $"\"{key}\"[{i}] is not a number");
+                    d[i] = list[i] is double x ? x : throw new MarkerException(_path, LineOf(list), $"{Name(key, parent, i)} is {Describe(list[i])}: not a number");
                 return d;
             }
 
-            public int[] Indices(Dictionary<string, object> o, string key, int limit)
+            public int[] Indices(Dictionary<string, object> o, string key, int limit, string parent = null)
             {
-                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"\"{key}\" must be an array of indices");
+                var list = Field(o, key) as List<object> ?? throw new MarkerException(_path, LineOf(o), $"{Name(key, parent)} must be an array of indices");
                 var d = new int[list.Count];
                 for (int i = 0; i < d.Length; i++)
                 {
                     if (!(list[i] is double x) || x != Math.Floor(x) || x < 0 || x >= limit)
-                        throw new MarkerException(_path, LineOf(list), $"\"{key}\"[{i}] is {list[i] ?? "null"}: not an index below {limit}");
+                        throw new MarkerException(_path, LineOf(list), $"{Name(key, parent, i)} is {Describe(list[i])}: not an index below {limit}");
                     d[i] = (int)x;
                 }
                 return d;
             }
+
+            /// <summary>"weight" in "vertices", "source"[3] in "pairs".</summary>
+            static string Name(string key, string parent, int index = -1) =>
+                $"\"{key}\"" + (index >= 0 ? $"[{index}]" : "") + (parent != null ? $" in \"{parent}\"" : "");
+
+            /// <summary>A JSON value as a message quotes it: strings shortened (<see cref="Excerpt"/>),
+            /// arrays and objects by kind, never their contents.</summary>
+            static string Describe(object v) => v switch
+            {
+                null => "null",
+                double d => Excerpt.Of(d.ToString("R", CultureInfo.InvariantCulture)),
+                string s => "\"" + Excerpt.Of(s) + "\"",
+                bool b => b ? "true" : "false",
+                List<object> _ => "an array",
+                _ => "an object",
+            };
 
             public MeshFingerprint Fingerprint(Dictionary<string, object> o, string key)
             {

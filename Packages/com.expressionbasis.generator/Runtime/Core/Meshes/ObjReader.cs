@@ -4,6 +4,7 @@ using System.Globalization;
 using System.IO;
 using System.Text;
 using ExpressionBasis.Geometry;
+using ExpressionBasis.IO;
 
 namespace ExpressionBasis.Meshes
 {
@@ -11,7 +12,9 @@ namespace ExpressionBasis.Meshes
     /// Wavefront OBJ reader. Reads v, vt, vn and f (every index form: v, v/vt, v//vn, v/vt/vn,
     /// negative indices, triangles, quads, n-gons) and keeps every other statement (o, g, s,
     /// usemtl, mtllib, comments) for writing back. Numbers are parsed with the invariant culture
-    /// whatever the thread's culture. Hand-written: no NuGet OBJ parser keeps the file's layout for
+    /// whatever the thread's culture. Text is UTF-8; bytes that are not (a Latin-1 comment) are
+    /// kept as <see cref="IO.RawUtf8"/> stand-ins, so that the writer gives them back as they were.
+    /// Hand-written: no NuGet OBJ parser keeps the file's layout for
     /// round-tripping, and the ICT head's 59 files must parse in well under a second.
     /// </summary>
     internal static class ObjReader
@@ -53,10 +56,14 @@ namespace ExpressionBasis.Meshes
             }
             CheckNotBinary(bytes, length, path);
             int offset = length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
-            int charCount = Encoding.UTF8.GetCharCount(bytes, offset, length - offset);
-            var chars = _chars != null && _chars.Length >= charCount ? _chars : (_chars = new char[Math.Max(charCount, 1 << 16)]);
-            Encoding.UTF8.GetChars(bytes, offset, length - offset, chars, 0);
-            return Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout);
+            // Bytes that are not UTF-8 (a Latin-1 comment, a Shift-JIS group name) are kept as
+            // RawUtf8's stand-in chars, so the writer gives them back byte for byte.
+            int charCount = RawUtf8.Decode(bytes, offset, length - offset, ref _chars);
+            var chars = _chars;
+            var positionLines = new List<int>();
+            var mesh = Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout, positionLines);
+            CoordinateRange.Check(mesh, path, positionLines);
+            return mesh;
         }
 
         static void CheckNotBinary(byte[] bytes, int length, string name)
@@ -66,15 +73,16 @@ namespace ExpressionBasis.Meshes
             {
                 byte b = bytes[i];
                 if (b >= 0x20) continue;
-                if (b == (byte)'\n') line++;
+                if (b == (byte)'\n' || (b == (byte)'\r' && (i + 1 >= length || bytes[i + 1] != (byte)'\n'))) line++;
                 else if (b != (byte)'\t' && b != (byte)'\r' && b != 0x0C)
                     throw new ObjFormatException(name, line, $"binary data (byte 0x{b:X2} at offset {i}): not an OBJ text file");
             }
         }
 
-        public static ObjMesh Parse(string text, string name, bool keepLayout) => Parse(text.AsMemory(), name, keepLayout);
+        public static ObjMesh Parse(string text, string name, bool keepLayout) => Parse(text.AsMemory(), name, keepLayout, null);
 
-        static ObjMesh Parse(ReadOnlyMemory<char> memory, string name, bool keepLayout)
+        /// <summary><paramref name="positionLines"/>, when given, receives each `v` line's number.</summary>
+        static ObjMesh Parse(ReadOnlyMemory<char> memory, string name, bool keepLayout, List<int> positionLines)
         {
             var text = memory.Span;
             if (text.IndexOf('\0') >= 0)
@@ -96,10 +104,16 @@ namespace ExpressionBasis.Meshes
                 bool continued;
                 do
                 {
-                    int end = text.Slice(pos).IndexOf('\n');
-                    end = end < 0 ? text.Length : pos + end;
+                    // A line ends at LF, CRLF or a lone CR (classic Mac OS files, which read as one
+                    // line, "no faces", before issue 7); next is where the following line starts.
+                    int end = text.Slice(pos).IndexOfAny('\n', '\r'), next;
+                    if (end < 0) { end = text.Length; next = end + 1; }
+                    else
+                    {
+                        end += pos;
+                        next = text[end] == '\r' && end + 1 < text.Length && text[end + 1] == '\n' ? end + 2 : end + 1;
+                    }
                     int stop = end;
-                    if (stop > pos && text[stop - 1] == '\r') stop--;
                     lineNo++;
                     continued = stop > pos && text[stop - 1] == '\\';
                     if (continued || joined.Length > 0)
@@ -111,15 +125,15 @@ namespace ExpressionBasis.Meshes
                     {
                         logical = null;
                         span = text.Slice(pos, stop - pos);
-                        pos = end + 1;
+                        pos = next;
                         goto Parsed;
                     }
-                    pos = end + 1;
+                    pos = next;
                 } while (continued && pos <= text.Length);
                 logical = joined.ToString();
                 span = logical.AsSpan();
             Parsed:
-                ParseLine(span, logical, name, startLine, b, layout, pending);
+                ParseLine(span, logical, name, startLine, b, layout, pending, positionLines);
             }
 
             if (b.PositionCount == 0)
@@ -144,12 +158,13 @@ namespace ExpressionBasis.Meshes
         static int LineOf(ReadOnlySpan<char> text, int offset)
         {
             int line = 1;
-            for (int i = 0; i < offset; i++) if (text[i] == '\n') line++;
+            for (int i = 0; i < offset; i++)
+                if (text[i] == '\n' || (text[i] == '\r' && (i + 1 >= text.Length || text[i + 1] != '\n'))) line++;
             return line;
         }
 
         static void ParseLine(ReadOnlySpan<char> line, string logical, string name, int lineNo, ObjMeshBuilder b,
-                              List<ObjLine> layout, List<(int, int, char)> pending)
+                              List<ObjLine> layout, List<(int, int, char)> pending, List<int> positionLines)
         {
             var rest = line.TrimStart();
             if (rest.Length == 0 || rest[0] == '#')
@@ -170,6 +185,7 @@ namespace ExpressionBasis.Meshes
                 double z = ReadNumber(ref rest, name, lineNo, "vertex position z");
                 var extra = rest.Trim(); // the writer puts back the one space before it
                 layout?.Add(new ObjLine(ObjLineKind.Position, b.PositionCount, extra.Length > 0 ? extra.ToString() : null));
+                positionLines?.Add(lineNo);
                 b.AddPosition(new Vec3(x, y, z));
             }
             else if (keyword.SequenceEqual("vt".AsSpan()))
@@ -222,7 +238,7 @@ namespace ExpressionBasis.Meshes
                 int n = pn.Length > 0 ? ResolveIndex(pn, b.NormalCount, name, lineNo, 'n', token, pending) : -1;
                 if (hasT == null) { hasT = t >= 0; hasN = n >= 0; }
                 else if (hasT != (t >= 0) || hasN != (n >= 0))
-                    throw new ObjFormatException(name, lineNo, $"face corner '{token.ToString()}' uses another index form than the face's first corner");
+                    throw new ObjFormatException(name, lineNo, $"face corner '{Excerpt.Of(token)}' uses another index form than the face's first corner");
                 b.AddCorner(v, t, n);
                 corners++;
             }
@@ -235,15 +251,15 @@ namespace ExpressionBasis.Meshes
                                 ReadOnlySpan<char> token, List<(int, int, char)> pending)
         {
             if (!int.TryParse(s, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int i))
-                throw new ObjFormatException(name, lineNo, $"malformed {KindName(kind)} index '{s.ToString()}' in face corner '{token.ToString()}'");
+                throw new ObjFormatException(name, lineNo, $"malformed {KindName(kind)} index '{Excerpt.Of(s)}' in face corner '{Excerpt.Of(token)}'");
             if (i == 0)
-                throw new ObjFormatException(name, lineNo, $"{KindName(kind)} index 0 in face corner '{token.ToString()}': OBJ indices start at 1 (or count back from -1)");
+                throw new ObjFormatException(name, lineNo, $"{KindName(kind)} index 0 in face corner '{Excerpt.Of(token)}': OBJ indices start at 1 (or count back from -1)");
             if (i < 0)
             {
                 int r = countSoFar + i;
                 if (r < 0)
                     throw new ObjFormatException(name, lineNo,
-                        $"relative {KindName(kind)} index {i} in face corner '{token.ToString()}' reaches before the first {KindName(kind)} ({countSoFar} defined so far)");
+                        $"relative {KindName(kind)} index {i} in face corner '{Excerpt.Of(token)}' reaches before the first {KindName(kind)} ({countSoFar} defined so far)");
                 return r;
             }
             if (i > countSoFar) pending.Add((i - 1, lineNo, kind));
@@ -330,9 +346,9 @@ namespace ExpressionBasis.Meshes
                 throw new ObjFormatException(name, lineNo, $"missing {what}");
             if (!TryParseFast(token, out double value) &&
                 !double.TryParse(token, NumberStyles.Float, CultureInfo.InvariantCulture, out value))
-                throw new ObjFormatException(name, lineNo, $"malformed number '{token.ToString()}' in {what}");
+                throw new ObjFormatException(name, lineNo, $"malformed number '{Excerpt.Of(token)}' in {what}");
             if (double.IsNaN(value) || double.IsInfinity(value))
-                throw new ObjFormatException(name, lineNo, $"{what} is '{token.ToString()}': numbers must be finite");
+                throw new ObjFormatException(name, lineNo, $"{what} is '{Excerpt.Of(token)}': numbers must be finite");
             return value;
         }
     }
