@@ -1,6 +1,7 @@
 using System;
 using System.Runtime.InteropServices;
 using System.Threading;
+using ExpressionBasis.IO;
 using ExpressionBasis.Pipeline;
 
 namespace ExpressionBasis.Cli
@@ -9,6 +10,10 @@ namespace ExpressionBasis.Cli
     /// benchmark, with Ctrl-C and SIGTERM turned into a cancellation.</summary>
     public static class Program
     {
+        /// <summary>How long a cancelled run may take to reach its next phase before the process
+        /// ends without it.</summary>
+        static readonly TimeSpan GracePeriod = TimeSpan.FromSeconds(3);
+
         public static int Main(string[] args)
         {
             using var cancel = new CancellationTokenSource();
@@ -19,8 +24,17 @@ namespace ExpressionBasis.Cli
             void OnSignal(PosixSignalContext context, int code)
             {
                 context.Cancel = true;
-                Interlocked.CompareExchange(ref signalled, code, 0);
+                if (Interlocked.CompareExchange(ref signalled, code, 0) != 0) return;
                 cancel.Cancel();
+                // A phase that cannot look at the token (a read blocked on a slow share or a FIFO)
+                // must not keep the process alive: after a grace period it ends here.
+                new Thread(() =>
+                {
+                    Thread.Sleep(GracePeriod);
+                    AtomicFile.DeleteOwnTemporaries();
+                    Console.Error.WriteLine("cancelled: nothing half-written was left behind");
+                    Environment.Exit(code);
+                }) { IsBackground = true }.Start();
             }
             using var sigint = PosixSignalRegistration.Create(PosixSignal.SIGINT, c => OnSignal(c, ExitCode.Cancelled));
             using var sigterm = PosixSignalRegistration.Create(PosixSignal.SIGTERM, c => OnSignal(c, ExitCode.Terminated));

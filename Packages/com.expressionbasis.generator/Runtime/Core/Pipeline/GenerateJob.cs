@@ -47,6 +47,9 @@ namespace ExpressionBasis.Pipeline
 
             // Past this point the run is not cancelled by the token: each output is written whole.
             Report("writing", 0);
+            // Temporaries a killed run of ours left beside these outputs (never other files).
+            int stale = AtomicFile.RemoveStaleTemporaries(q.Sinks.SelectMany(s => s.Files));
+            if (stale > 0) Log.WriteLine($"  removed {stale} temporary file{(stale == 1 ? "" : "s")} an interrupted run left behind");
             var records = q.Sinks.OfType<IRunRecordSink>().ToList();
             foreach (var sink in q.Sinks.Where(s => !(s is IRunRecordSink))) Write(sink, r);
             Mark(r, "write", clock, cancellable: false);

@@ -155,5 +155,29 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 Assert.That(list, Does.Contain("identity_wide"), "the report lists the warning");
             }
         }
+
+        [Test]
+        public void ALaterRunRemovesTheTemporariesAKilledRunLeftAndNothingElse()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = Sample(temp);
+                var output = temp.File("out");
+                Directory.CreateDirectory(output);
+                // What kill -9 during the write phase leaves: hidden temporaries of our naming.
+                var stale = Path.Combine(output, ".anger.obj.0a1b2c3d.tmp");
+                var foreign = Path.Combine(output, ".anger.obj.notours.tmp");
+                var user = Path.Combine(output, "notes.tmp");
+                foreach (var f in new[] { stale, foreign, user })
+                {
+                    File.WriteAllText(f, "half");
+                    File.SetLastWriteTimeUtc(f, System.DateTime.UtcNow.AddHours(-1));
+                }
+                var (code, _, error) = Run(Generate(input, "--out", output));
+                Assert.That(code, Is.EqualTo(ExitCode.Success), error);
+                Assert.That(File.Exists(stale), Is.False, "our stale temporary is removed");
+                Assert.That(File.Exists(foreign) && File.Exists(user), Is.True, "files of other naming are left alone");
+            }
+        }
     }
 }
