@@ -1,4 +1,6 @@
 using System.Collections.Generic;
+using System.Linq;
+using System.Reflection;
 using NUnit.Framework;
 using UnityEngine;
 
@@ -61,6 +63,35 @@ namespace ExpressionBasis.Unity.Tests
             Assert.That(map.IndexOf("smile"), Is.EqualTo(1));
             Assert.That(map.IndexOf("SMILE"), Is.EqualTo(0));
             Assert.That(BlendShapeWeightMap.Clamp(float.NaN), Is.EqualTo(0f));
+        }
+
+        [Test]
+        public void PlayerDrivesShapesByNameAfterTheListIsReordered()
+        {
+            var smr = Character("smile", "blink", "jaw");
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            var field = typeof(ExpressionBasisPlayer).GetField("expressions", BindingFlags.Instance | BindingFlags.NonPublic);
+            Assert.That(field.GetCustomAttribute<NonReorderableAttribute>(), Is.Not.Null, "the inspector does not offer to reorder");
+
+            // What the inspector's serialization could do: reorder the rows, then move a slider.
+            var list = (List<ExpressionWeight>)field.GetValue(player);
+            list.Reverse(); // jaw, blink, smile
+            list[0].Weight = 70f;
+            typeof(ExpressionBasisPlayer).GetMethod("OnValidate", BindingFlags.Instance | BindingFlags.NonPublic).Invoke(player, null);
+            Assert.That(new[] { smr.GetBlendShapeWeight(0), smr.GetBlendShapeWeight(1), smr.GetBlendShapeWeight(2) }, Is.EqualTo(new[] { 0f, 0f, 70f }));
+
+            Assert.That(player.SetWeight("smile", 40f), Is.True);
+            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(40f));
+            Assert.That(player.GetWeight("jaw"), Is.EqualTo(70f));
+            player.ApplyExpression(new Dictionary<string, float> { ["blink"] = 20f });
+            Assert.That(new[] { smr.GetBlendShapeWeight(0), smr.GetBlendShapeWeight(1), smr.GetBlendShapeWeight(2) }, Is.EqualTo(new[] { 0f, 20f, 0f }));
+
+            // A deleted row comes back (weights kept by name), and its shape is driven again.
+            list = (List<ExpressionWeight>)field.GetValue(player);
+            list.RemoveAt(list.FindIndex(e => e.Name == "smile"));
+            typeof(ExpressionBasisPlayer).GetMethod("OnValidate", BindingFlags.Instance | BindingFlags.NonPublic).Invoke(player, null);
+            Assert.That(player.Expressions.Select(e => e.Name), Is.EquivalentTo(new[] { "smile", "blink", "jaw" }));
+            Assert.That(player.GetWeight("blink"), Is.EqualTo(20f));
         }
     }
 }

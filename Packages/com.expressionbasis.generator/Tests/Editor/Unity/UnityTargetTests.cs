@@ -1,5 +1,4 @@
 using System.Linq;
-using System.Reflection;
 using ExpressionBasis.Geometry;
 using NUnit.Framework;
 using UnityEngine;
@@ -7,7 +6,8 @@ using UnityEngine;
 namespace ExpressionBasis.Unity.Tests
 {
     /// <summary>Materials per submesh, blendshapes added to a mesh that already has some, and a
-    /// Unity mesh target kept whole (a copy with everything, plus the new shapes).</summary>
+    /// Unity mesh target kept whole (a copy with everything, plus the new shapes). (The player's
+    /// by-name test is in Tests/Runtime/ExpressionBasisPlayerTests.)</summary>
     public class UnityTargetTests
     {
         static Mesh Triangle(params string[] shapes)
@@ -81,38 +81,6 @@ namespace ExpressionBasis.Unity.Tests
             Assert.That(Frame(result, 1, 0).Select(d => d.y), Is.All.EqualTo(1f), "smile replaced by the transferred shape");
             Assert.That(Frame(result, 0, 0).Select(d => d.x), Is.All.EqualTo(5f), "blink kept");
             Assert.That(Frame(target, 1, 0).Select(d => d.x), Is.All.EqualTo(5f), "the target mesh itself is unchanged");
-        }
-
-        [Test]
-        public void PlayerDrivesShapesByNameAfterTheListIsReordered()
-        {
-            var mesh = Triangle("smile", "blink", "jaw");
-            var go = new GameObject("character");
-            var smr = go.AddComponent<SkinnedMeshRenderer>();
-            smr.sharedMesh = mesh;
-            var player = go.AddComponent<ExpressionBasisPlayer>();
-            var field = typeof(ExpressionBasisPlayer).GetField("expressions", BindingFlags.Instance | BindingFlags.NonPublic);
-            Assert.That(field.GetCustomAttribute<NonReorderableAttribute>(), Is.Not.Null, "the inspector does not offer to reorder");
-
-            // What the inspector's serialization could do: reorder the rows, then move a slider.
-            var list = (System.Collections.Generic.List<ExpressionWeight>)field.GetValue(player);
-            list.Reverse(); // jaw, blink, smile
-            list[0].Weight = 70f;
-            typeof(ExpressionBasisPlayer).GetMethod("OnValidate", BindingFlags.Instance | BindingFlags.NonPublic).Invoke(player, null);
-            Assert.That(new[] { smr.GetBlendShapeWeight(0), smr.GetBlendShapeWeight(1), smr.GetBlendShapeWeight(2) }, Is.EqualTo(new[] { 0f, 0f, 70f }));
-
-            Assert.That(player.SetWeight("smile", 40f), Is.True);
-            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(40f));
-            Assert.That(player.GetWeight("jaw"), Is.EqualTo(70f));
-            player.ApplyExpression(new System.Collections.Generic.Dictionary<string, float> { ["blink"] = 20f });
-            Assert.That(new[] { smr.GetBlendShapeWeight(0), smr.GetBlendShapeWeight(1), smr.GetBlendShapeWeight(2) }, Is.EqualTo(new[] { 0f, 20f, 0f }));
-
-            // A deleted row comes back (weights kept by name), and its shape is driven again.
-            list = (System.Collections.Generic.List<ExpressionWeight>)field.GetValue(player);
-            list.RemoveAt(list.FindIndex(e => e.Name == "smile"));
-            typeof(ExpressionBasisPlayer).GetMethod("OnValidate", BindingFlags.Instance | BindingFlags.NonPublic).Invoke(player, null);
-            Assert.That(player.Expressions.Select(e => e.Name), Is.EquivalentTo(new[] { "smile", "blink", "jaw" }));
-            Assert.That(player.GetWeight("blink"), Is.EqualTo(20f));
         }
     }
 }
