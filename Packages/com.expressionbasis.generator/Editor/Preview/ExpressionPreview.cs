@@ -11,6 +11,10 @@ namespace ExpressionBasis.Unity.EditorTools
     /// scale of each mesh) is fitted once, from the neutral, so that an expression moves the face
     /// within a still frame instead of re-centring it on every slider change. The camera's field
     /// of view is the one the orbit distance was computed for (PreviewRenderUtility starts at 15°).
+    /// Weights go to blendshapes by name (<see cref="BlendShapeMixer"/>): a Unity mesh target keeps
+    /// its own shapes first, so the i-th expression is not the target's i-th blendshape.
+    /// The preview owns the source mesh it is given (built for it alone) and destroys it with its
+    /// copies; the target is the saved asset and is never destroyed.
     /// </summary>
     public sealed class ExpressionPreview
     {
@@ -21,12 +25,16 @@ namespace ExpressionBasis.Unity.EditorTools
         Mesh _source, _target, _sourceShown, _targetShown;
         Material _material;
         PreviewFraming _sourceFrame, _targetFrame;
+        IReadOnlyList<string> _names = new string[0];
 
-        public void SetMeshes(Mesh source, Mesh target)
+        /// <summary>Shows <paramref name="target"/> (and <paramref name="source"/>, null for none,
+        /// whose ownership passes to the preview) for weights of the blendshapes <paramref name="names"/>.</summary>
+        public void SetMeshes(Mesh source, Mesh target, IReadOnlyList<string> names)
         {
             Dispose();
             _source = source;
             _target = target;
+            _names = names ?? new string[0];
             _sourceShown = CopyOf(source);
             _targetShown = CopyOf(target);
             bool sideBySide = source != null;
@@ -36,6 +44,23 @@ namespace ExpressionBasis.Unity.EditorTools
         }
 
         public bool HasMeshes => _target != null;
+
+        /// <summary>The meshes drawn: copies of the source and target, posed by <see cref="Pose"/>.</summary>
+        public Mesh SourceShown => _sourceShown;
+        public Mesh TargetShown => _targetShown;
+
+        /// <summary>Poses the drawn copies: <c>weights[i]</c> (0–100) for the blendshape named <c>names[i]</c>.</summary>
+        public void Pose(IReadOnlyList<float> weights)
+        {
+            if (_target == null) return;
+            if (_sourceShown != null)
+            {
+                _sourceShown.SetVertices(BlendShapeMixer.Mix(_source, _names, weights));
+                _sourceShown.RecalculateNormals();
+            }
+            _targetShown.SetVertices(BlendShapeMixer.Mix(_target, _names, weights));
+            _targetShown.RecalculateNormals();
+        }
 
         public void Draw(Rect rect, IReadOnlyList<float> weights)
         {
@@ -49,10 +74,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 _utility.cameraFieldOfView = FieldOfView;
                 _utility.ambientColor = Ambient;
             }
-            if (_sourceShown != null) _sourceShown.SetVertices(BlendShapeMixer.Mix(_source, weights));
-            _targetShown.SetVertices(BlendShapeMixer.Mix(_target, weights));
-            if (_sourceShown != null) _sourceShown.RecalculateNormals();
-            _targetShown.RecalculateNormals();
+            Pose(weights);
 
             _utility.BeginPreview(rect, GUIStyle.none);
             var cam = _utility.camera;
@@ -91,12 +113,16 @@ namespace ExpressionBasis.Unity.EditorTools
             return c;
         }
 
+        /// <summary>Releases the render utility, the drawn copies and the source mesh (the target
+        /// asset stays); <see cref="HasMeshes"/> is false after it.</summary>
         public void Dispose()
         {
             if (_utility != null) { _utility.Cleanup(); _utility = null; }
             if (_sourceShown != null) Object.DestroyImmediate(_sourceShown);
             if (_targetShown != null) Object.DestroyImmediate(_targetShown);
-            _sourceShown = _targetShown = null;
+            if (_source != null && !ReferenceEquals(_source, _target)) Object.DestroyImmediate(_source);
+            _sourceShown = _targetShown = _source = _target = null;
+            _names = new string[0];
         }
     }
 }

@@ -36,6 +36,8 @@ namespace ExpressionBasis.Unity.EditorTools
         readonly ExpressionPreview _preview = new ExpressionPreview();
         readonly List<float> _previewWeights = new List<float>();
         List<string> _resultNames = new List<string>();
+        /// <summary>The expressions the preview shows (those of the last Generate that succeeded).</summary>
+        List<string> _previewNames = new List<string>();
         TransferRunner _runner;
         Mesh _targetMesh;
         SkinnedMeshRenderer _targetRenderer;
@@ -241,9 +243,10 @@ namespace ExpressionBasis.Unity.EditorTools
                 _info = outcome.CorrespondenceNote;
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
                 OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
-                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);
+                _previewNames = _resultNames;
+                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _previewNames), mesh, _previewNames);
                 _previewWeights.Clear();
-                _previewWeights.AddRange(_resultNames.Select(_ => 0f));
+                _previewWeights.AddRange(_previewNames.Select(_ => 0f));
                 if (_previewWeights.Count > 0) _previewWeights[0] = 100f;
             }
             catch (Exception e)
@@ -282,8 +285,8 @@ namespace ExpressionBasis.Unity.EditorTools
         {
             if (!_preview.HasMeshes) return;
             EditorGUILayout.LabelField("Preview (source | target) — drag to orbit, wheel to zoom");
-            for (int i = 0; i < _previewWeights.Count && i < _resultNames.Count; i++)
-                _previewWeights[i] = EditorGUILayout.Slider(_resultNames[i], _previewWeights[i], 0f, 100f);
+            for (int i = 0; i < _previewWeights.Count && i < _previewNames.Count; i++)
+                _previewWeights[i] = EditorGUILayout.Slider(_previewNames[i], _previewWeights[i], 0f, 100f);
             if (GUILayout.Button("Reset weights")) for (int i = 0; i < _previewWeights.Count; i++) _previewWeights[i] = 0f;
             var rect = GUILayoutUtility.GetRect(200f, 100000f, 320f, 320f);
             _preview.Draw(rect, _previewWeights);

@@ -68,7 +68,7 @@ namespace ExpressionBasis.Unity.Tests
             var a = Moved(grid.Positions, 0, new Vec3(0, 0, 1));
             var b = Moved(grid.Positions, 0, new Vec3(0, 2, 0));
             UnityMeshBuilder.AddBlendShapes(mesh, layout, grid.Positions, grid.Triangles, new[] { a, b }, new[] { "a", "b" });
-            var mixed = BlendShapeMixer.Mix(mesh, new List<float> { 50f, 25f });
+            var mixed = BlendShapeMixer.Mix(mesh, new[] { "a", "b" }, new List<float> { 50f, 25f });
             int v0 = System.Array.IndexOf(layout.VertexToPosition, 0);
             Assert.That(mixed[v0].z, Is.EqualTo(0.5f).Within(1e-6f));
             Assert.That(mixed[v0].y, Is.EqualTo(0.5f).Within(1e-6f));
