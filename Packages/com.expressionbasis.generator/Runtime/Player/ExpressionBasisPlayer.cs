@@ -13,6 +13,10 @@ namespace ExpressionBasis.Unity
     /// still drives the right shapes. The list is [NonReorderable]; a row whose name matches no
     /// blendshape, a duplicate, or a missing blendshape makes the list be rebuilt from the mesh
     /// (weights kept by name), so renamed or deleted rows come back.
+    /// A weight is sent to the renderer only when the player's own value for it changes (a slider,
+    /// <see cref="SetWeight"/>), and once for all when the mesh is (re)listed: a weight that an
+    /// Animator or another script sets is left alone until then. <see cref="ApplyExpression"/> and
+    /// <see cref="ResetWeights"/> are explicit and set every weight.
     /// </summary>
     [ExecuteAlways]
     [RequireComponent(typeof(SkinnedMeshRenderer))]
@@ -23,15 +27,17 @@ namespace ExpressionBasis.Unity
         SkinnedMeshRenderer _renderer;
         Mesh _mappedMesh;
         BlendShapeWeightMap _map;
+        /// <summary>The weight last sent to the renderer, per blendshape index; NaN for never.</summary>
+        float[] _applied = new float[0];
 
         public IReadOnlyList<ExpressionWeight> Expressions => expressions;
 
         void OnEnable() => Refresh();
 
-        // The inspector's sliders change the serialized list; push them to the renderer.
-        void OnValidate() => Apply();
+        // The inspector's sliders change the serialized list; push what changed to the renderer.
+        void OnValidate() => Apply(false);
 
-        void Update() => Apply();
+        void Update() => Apply(false);
 
         /// <summary>Lists the renderer's blendshapes, keeping the weights of names already listed.</summary>
         public void Refresh()
@@ -45,7 +51,9 @@ namespace ExpressionBasis.Unity
             expressions.Clear();
             foreach (var n in _map.Names)
                 expressions.Add(new ExpressionWeight(n, old.TryGetValue(n, out float w) ? w : 0f));
-            Apply();
+            _applied = new float[_map.Names.Count];
+            for (int i = 0; i < _applied.Length; i++) _applied[i] = float.NaN;
+            Apply(false);
         }
 
         /// <summary>Sets one expression's weight (clamped to 0–100); false when no blendshape has that name.</summary>
@@ -55,7 +63,7 @@ namespace ExpressionBasis.Unity
             var e = EntryOf(_map.IndexOf(expression));
             if (e == null) return false;
             e.Weight = weight;
-            _renderer.SetBlendShapeWeight(_map.IndexOf(e.Name), e.Weight);
+            Push(_map.IndexOf(e.Name), e.Weight);
             return true;
         }
 
@@ -79,7 +87,7 @@ namespace ExpressionBasis.Unity
                 if (e == null) unknown.Add(kv.Key);
                 else e.Weight = kv.Value;
             }
-            Apply();
+            Apply(true);
             return unknown;
         }
 
@@ -88,7 +96,7 @@ namespace ExpressionBasis.Unity
         {
             EnsureMap();
             foreach (var e in expressions) e.Weight = 0f;
-            Apply();
+            Apply(true);
         }
 
         /// <summary>The row that drives blendshape <paramref name="index"/>, or null.</summary>
@@ -119,15 +127,23 @@ namespace ExpressionBasis.Unity
             return true;
         }
 
-        void Apply()
+        /// <summary>Sends the rows' weights to the renderer: every one when <paramref name="all"/>,
+        /// else only those that changed since they were last sent.</summary>
+        void Apply(bool all)
         {
             if (_renderer == null) return;
             if (_renderer.sharedMesh != _mappedMesh || _map == null || !ListMatchesMesh()) { Refresh(); return; }
             foreach (var e in expressions)
             {
                 int i = _map.IndexOf(e.Name);
-                if (_renderer.GetBlendShapeWeight(i) != e.Weight) _renderer.SetBlendShapeWeight(i, e.Weight);
+                if (all || !(_applied[i] == e.Weight)) Push(i, e.Weight);
             }
+        }
+
+        void Push(int index, float weight)
+        {
+            _renderer.SetBlendShapeWeight(index, weight);
+            if (index < _applied.Length) _applied[index] = weight;
         }
     }
 }

@@ -93,5 +93,32 @@ namespace ExpressionBasis.Unity.Tests
             Assert.That(player.Expressions.Select(e => e.Name), Is.EquivalentTo(new[] { "smile", "blink", "jaw" }));
             Assert.That(player.GetWeight("blink"), Is.EqualTo(20f));
         }
+
+        static void Send(ExpressionBasisPlayer player, string message) =>
+            typeof(ExpressionBasisPlayer).GetMethod(message, BindingFlags.Instance | BindingFlags.NonPublic).Invoke(player, null);
+
+        [Test]
+        public void PlayerLeavesWeightsThatOtherScriptsSetUntilItsOwnChange()
+        {
+            var smr = Character("smile", "blink");
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            player.SetWeight("smile", 40f);
+            smr.SetBlendShapeWeight(0, 75f); // an Animator or another script drives the shape
+            Send(player, "Update");
+            Send(player, "OnValidate");
+            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(75f), "the player does not push a weight it did not change");
+
+            var list = (List<ExpressionWeight>)typeof(ExpressionBasisPlayer).GetField("expressions", BindingFlags.Instance | BindingFlags.NonPublic).GetValue(player);
+            list[0].Weight = 10f; // the inspector's slider moves
+            Send(player, "OnValidate");
+            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(10f), "its own change is applied");
+            smr.SetBlendShapeWeight(1, 55f);
+            Send(player, "Update");
+            Assert.That(smr.GetBlendShapeWeight(1), Is.EqualTo(55f));
+
+            player.ResetWeights();
+            Assert.That(smr.GetBlendShapeWeight(1), Is.EqualTo(0f), "an explicit reset shows the neutral");
+        }
+
     }
 }
