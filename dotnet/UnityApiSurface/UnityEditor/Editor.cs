@@ -50,6 +50,19 @@ namespace UnityEditor
 
     public static class EditorUtility
     {
+        /// <summary>Copies every serialized property of <paramref name="source"/> into
+        /// <paramref name="dest"/>, which stays the same object (and the same asset). Unity:
+        /// Editor/Mono/EditorUtility.bindings.cs (both branches: <c>CopySerialized([NotNull] Object
+        /// source, [NotNull] Object dest)</c>); the two must be of one type. The surface copies
+        /// meshes (every array, submesh and blend shape frame, and the name, which Unity serializes
+        /// as m_Name).</summary>
+        public static void CopySerialized(Object source, Object dest)
+        {
+            if (source == null || dest == null) throw new ArgumentNullException(source == null ? nameof(source) : nameof(dest));
+            if (source.GetType() != dest.GetType()) throw new ArgumentException("CopySerialized: source and destination types do not match");
+            dest.CopySerializedFrom(source);
+        }
+
         public static void DisplayProgressBar(string title, string info, float progress) { }
         public static bool DisplayCancelableProgressBar(string title, string info, float progress) => false;
         public static void ClearProgressBar() { }
@@ -64,6 +77,13 @@ namespace UnityEditor
     {
         public delegate void CallbackFunction();
         public static CallbackFunction update;
+
+        // Editor/Mono/EditorApplication.bindings.cs (2021.3 and 6000.0). Unity counts the locks:
+        // assemblies reload only once every LockReloadAssemblies has had its UnlockReloadAssemblies.
+        // Nothing reloads outside the editor; the count is kept so the pairing could be inspected.
+        internal static int reloadLocks;
+        public static void LockReloadAssemblies() => reloadLocks++;
+        public static void UnlockReloadAssemblies() { if (reloadLocks > 0) reloadLocks--; }
         public static void Exit(int returnValue) => throw new NotSupportedException("EditorApplication.Exit needs the editor");
     }
 
@@ -72,7 +92,21 @@ namespace UnityEditor
         static readonly Dictionary<string, Object> Assets = new Dictionary<string, Object>(StringComparer.Ordinal);
         static readonly Dictionary<Object, string> Paths = new Dictionary<Object, string>();
 
-        public static void CreateAsset(Object asset, string path) { Assets[path] = asset; Paths[asset] = path; }
+        /// <summary>As Unity documents it (Scripting Reference, AssetDatabase.CreateAsset): "If an
+        /// asset already exists at path it will be deleted prior to creating a new asset." The old
+        /// object is destroyed, so every reference to it (a renderer's mesh, a prefab's) now reads
+        /// as null: what a regeneration that creates the asset again does to a project.</summary>
+        public static void CreateAsset(Object asset, string path)
+        {
+            if (asset == null) throw new ArgumentNullException(nameof(asset));
+            if (Assets.TryGetValue(path, out var old) && !ReferenceEquals(old, asset))
+            {
+                Paths.Remove(old);
+                Object.DestroyImmediate(old);
+            }
+            Assets[path] = asset;
+            Paths[asset] = path;
+        }
         public static void AddObjectToAsset(Object objectToAdd, string path) { Paths[objectToAdd] = path; }
         public static void SaveAssets() { }
         public static string GetAssetPath(Object assetObject) => assetObject != null && Paths.TryGetValue(assetObject, out var p) ? p : "";
@@ -80,6 +114,13 @@ namespace UnityEditor
             Assets.TryGetValue(assetPath, out var o) ? o as T : null;
         public static string GenerateUniqueAssetPath(string path) => path;
         public static void ImportAsset(string path) { }
+
+        // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs (both branches):
+        // between the two, imports are queued and run together at StopAssetEditing. Counted as
+        // Unity nests them; the surface imports nothing either way.
+        internal static int assetEditing;
+        public static void StartAssetEditing() => assetEditing++;
+        public static void StopAssetEditing() { if (assetEditing > 0) assetEditing--; }
         public static bool IsValidFolder(string path) => path == "Assets" || path.StartsWith("Assets/", StringComparison.Ordinal);
         public static string CreateFolder(string parentFolder, string newFolderName) => "";
         public static bool DeleteAsset(string path)
@@ -92,10 +133,42 @@ namespace UnityEditor
         public static T GetBuiltinExtraResource<T>(string path) where T : Object => null;
     }
 
+    /// <summary>Editor/Mono/EditorUtility.cs (both branches).</summary>
+    public enum InteractionMode { AutomatedAction, UserAction }
+
+    /// <summary>Editor/Mono/Prefabs/PrefabUtility.cs (both branches). As the Scripting Reference
+    /// describes them: SaveAsPrefabAsset makes a Prefab Asset from the object "without modifying
+    /// the input objects"; SaveAsPrefabAssetAndConnect also makes "the given GameObject into an
+    /// instance of the new Prefab". The surface's asset is a bare GameObject named after the file
+    /// (no copy of the components); what it records is whether the scene object is connected.</summary>
     public static class PrefabUtility
     {
-        public static GameObject SaveAsPrefabAsset(GameObject instanceRoot, string assetPath) =>
-            throw new NotSupportedException("prefabs need the editor");
+        static readonly HashSet<GameObject> Connected = new HashSet<GameObject>();
+
+        public static GameObject SaveAsPrefabAsset(GameObject instanceRoot, string assetPath)
+        {
+            if (instanceRoot == null) throw new ArgumentNullException(nameof(instanceRoot));
+            if (!assetPath.EndsWith(".prefab", StringComparison.Ordinal)) throw new ArgumentException("Given path must end with .prefab", nameof(assetPath));
+            var root = new GameObject(System.IO.Path.GetFileNameWithoutExtension(assetPath));
+            AssetDatabase.CreateAsset(root, assetPath);
+            return root;
+        }
+
+        public static GameObject SaveAsPrefabAssetAndConnect(GameObject instanceRoot, string assetPath, InteractionMode action)
+        {
+            var root = SaveAsPrefabAsset(instanceRoot, assetPath);
+            Connected.Add(instanceRoot);
+            return root;
+        }
+
+        /// <summary>True for a GameObject (or a component of one) that is an instance of a prefab
+        /// (Editor/Mono/Prefabs/PrefabUtility.bindings.cs).</summary>
+        public static bool IsPartOfPrefabInstance(Object componentOrGameObject)
+        {
+            if (componentOrGameObject == null) throw new ArgumentNullException(nameof(componentOrGameObject));
+            var go = componentOrGameObject as GameObject ?? (componentOrGameObject as Component)?.gameObject;
+            return go != null && Connected.Contains(go);
+        }
     }
 
     public static class Undo

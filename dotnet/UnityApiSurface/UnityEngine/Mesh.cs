@@ -181,6 +181,18 @@ namespace UnityEngine
             return c;
         }
 
+        // EditorUtility.CopySerialized into this mesh: it takes the other's data (and name) and
+        // stays the same object, so every reference to it sees the new data.
+        internal override void CopySerializedFrom(Object source)
+        {
+            var c = (Mesh)source.CloneForInstantiate();
+            name = c.name;
+            indexFormat = c.indexFormat;
+            _vertices = c._vertices; _normals = c._normals; _uv = c._uv; _bindposes = c._bindposes;
+            _submeshes.Clear(); _submeshes.AddRange(c._submeshes);
+            _shapes.Clear(); _shapes.AddRange(c._shapes);
+        }
+
         Shape ShapeAt(int i)
         {
             if (i < 0 || i >= _shapes.Count) throw new ArgumentOutOfRangeException(nameof(i));

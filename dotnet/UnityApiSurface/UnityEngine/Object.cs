@@ -29,6 +29,11 @@ namespace UnityEngine
 
         internal virtual Object CloneForInstantiate() => (Object)MemberwiseClone();
 
+        /// <summary>EditorUtility.CopySerialized's copy into this object (same type); the surface
+        /// knows how to copy meshes only.</summary>
+        internal virtual void CopySerializedFrom(Object source) =>
+            throw new NotSupportedException("the API surface copies serialized data of meshes only");
+
         public override string ToString() => name ?? GetType().Name;
 
         // Unity's "fake null": a destroyed object compares equal to null and converts to false.

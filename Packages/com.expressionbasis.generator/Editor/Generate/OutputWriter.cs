@@ -1,6 +1,8 @@
+using System;
 using System.Collections.Generic;
 using UnityEditor;
 using UnityEngine;
+using Object = UnityEngine.Object;
 
 namespace ExpressionBasis.Unity.EditorTools
 {
@@ -39,24 +41,78 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <param name="targetRenderer">The target's SkinnedMeshRenderer, when it has one.</param>
         /// <param name="targetMaterials">The target renderer's materials (one per submesh), reused
         /// by a new scene object; null for an OBJ target (Unity's default material).</param>
-        public static GameObject Save(Mesh mesh, GenerateSettings s, OutputPlan plan, SkinnedMeshRenderer targetRenderer = null, Material[] targetMaterials = null)
+        public static GameObject Save(Mesh mesh, GenerateSettings s, OutputPlan plan, SkinnedMeshRenderer targetRenderer = null, Material[] targetMaterials = null) =>
+            Save(mesh, s, plan, out _, targetRenderer, targetMaterials);
+
+        /// <inheritdoc cref="Save(Mesh, GenerateSettings, OutputPlan, SkinnedMeshRenderer, Material[])"/>
+        /// <param name="asset">The Mesh asset now at the planned path: <paramref name="mesh"/>
+        /// itself, or (regenerating) the asset that was already there, updated in place, in which
+        /// case <paramref name="mesh"/> has been destroyed (<see cref="SaveMeshAsset"/>).</param>
+        public static GameObject Save(Mesh mesh, GenerateSettings s, OutputPlan plan, out Mesh asset, SkinnedMeshRenderer targetRenderer = null, Material[] targetMaterials = null)
         {
             EnsureFolder(s.OutputFolder);
-            // CreateAsset replaces an asset already at the path; the window asked first.
-            AssetDatabase.CreateAsset(mesh, plan.MeshAssetPath);
-            foreach (var obj in plan.ObjPaths) AssetDatabase.ImportAsset(obj);
+            asset = SaveMeshAsset(mesh, plan.MeshAssetPath);
+            ImportTogether(plan.ObjPaths);
             GameObject shown = null;
             if (s.AssignToTarget && targetRenderer != null)
-                shown = AssignToRenderer(targetRenderer, mesh).gameObject;
+                shown = AssignToRenderer(targetRenderer, asset).gameObject;
             else if (s.CreatePrefab || s.AddToScene)
             {
-                var go = CreateCharacter(mesh, s.TargetName, targetMaterials);
-                if (s.CreatePrefab) PrefabUtility.SaveAsPrefabAsset(go, plan.PrefabPath);
+                var go = CreateCharacter(asset, s.TargetName, targetMaterials);
+                if (s.CreatePrefab && s.AddToScene)
+                    // The scene object becomes an instance of the prefab (SaveAsPrefabAsset would
+                    // leave it a plain copy that later edits of the prefab never reach).
+                    PrefabUtility.SaveAsPrefabAssetAndConnect(go, plan.PrefabPath, InteractionMode.AutomatedAction);
+                else if (s.CreatePrefab) PrefabUtility.SaveAsPrefabAsset(go, plan.PrefabPath);
                 if (s.AddToScene) { Undo.RegisterCreatedObjectUndo(go, UndoName); shown = go; }
                 else Object.DestroyImmediate(go);
             }
             AssetDatabase.SaveAssets();
             return shown;
+        }
+
+        /// <summary>Saves <paramref name="mesh"/> as the asset at <paramref name="path"/> and returns
+        /// the asset. When a Mesh asset is already there (a regeneration), its data is replaced in
+        /// place (EditorUtility.CopySerialized; its name is kept) and <paramref name="mesh"/> is
+        /// destroyed: AssetDatabase.CreateAsset would delete that asset first ("If an asset already
+        /// exists at path it will be deleted prior to creating a new asset", Scripting Reference),
+        /// and every renderer, prefab and scene that used it would lose its mesh. Anything else at
+        /// the path is replaced by CreateAsset (the window asked first).</summary>
+        public static Mesh SaveMeshAsset(Mesh mesh, string path)
+        {
+            var existing = AssetDatabase.LoadAssetAtPath<Mesh>(path);
+            if (existing == null)
+            {
+                AssetDatabase.CreateAsset(mesh, path);
+                return mesh;
+            }
+            if (ReferenceEquals(existing, mesh)) return mesh;
+            string name = existing.name;
+            EditorUtility.CopySerialized(mesh, existing);
+            existing.name = name;
+            EditorUtility.SetDirty(existing);
+            Object.DestroyImmediate(mesh);
+            return existing;
+        }
+
+        /// <summary>Imports the files in one batch (AssetDatabase.StartAssetEditing …
+        /// StopAssetEditing, closed even when an import throws) instead of one refresh each.</summary>
+        public static void ImportTogether(IReadOnlyCollection<string> paths) =>
+            ImportTogether(paths, AssetDatabase.StartAssetEditing, AssetDatabase.ImportAsset, AssetDatabase.StopAssetEditing);
+
+        /// <summary><see cref="ImportTogether(IReadOnlyCollection{string})"/> with the three calls given (for tests).</summary>
+        public static void ImportTogether(IReadOnlyCollection<string> paths, Action start, Action<string> import, Action stop)
+        {
+            if (paths.Count == 0) return;
+            start();
+            try
+            {
+                foreach (var p in paths) import(p);
+            }
+            finally
+            {
+                stop();
+            }
         }
 
         /// <summary>Puts <paramref name="mesh"/> on the artist's own renderer, keeping its bones,

@@ -38,7 +38,7 @@ namespace ExpressionBasis.Unity.EditorTools
         List<string> _resultNames = new List<string>();
         /// <summary>The expressions the preview shows (those of the last Generate that succeeded).</summary>
         List<string> _previewNames = new List<string>();
-        TransferRunner _runner;
+        WindowRun _run;
         Mesh _targetMesh;
         SkinnedMeshRenderer _targetRenderer;
         Material[] _targetMaterials;
@@ -51,7 +51,9 @@ namespace ExpressionBasis.Unity.EditorTools
 
         void OnDisable()
         {
-            _runner?.Cancel();
+            // Closing (or a reload despite the lock): stop the worker and let reloads happen again.
+            _run?.Abandon();
+            _run = null;
             EditorApplication.update -= Poll;
             _preview.Dispose();
         }
@@ -59,7 +61,7 @@ namespace ExpressionBasis.Unity.EditorTools
         void OnGUI()
         {
             _scroll = EditorGUILayout.BeginScrollView(_scroll);
-            EditorGUI.BeginDisabledGroup(_runner != null);
+            EditorGUI.BeginDisabledGroup(_run != null);
             sourceNeutral = EditorGUILayout.ObjectField("Source neutral (OBJ)", sourceNeutral, typeof(Object), false);
             DrawShapeList();
             targetNeutral = EditorGUILayout.ObjectField("Target neutral", targetNeutral, typeof(Object), true);
@@ -220,31 +222,33 @@ namespace ExpressionBasis.Unity.EditorTools
             _running = s;
             _plan = plan;
             _resultNames = names;
-            _runner = TransferRunner.Start(request);
+            // Assembly reloads wait until the run is collected (WindowRun releases them once, always).
+            _run = WindowRun.Start(request);
             EditorApplication.update += Poll;
         }
 
         void Poll()
         {
-            if (_runner == null) { EditorApplication.update -= Poll; return; }
-            if (!_runner.Task.IsCompleted)
+            if (_run == null) { EditorApplication.update -= Poll; return; }
+            if (!_run.IsCompleted)
             {
-                if (EditorUtility.DisplayCancelableProgressBar("Expression Basis Generator", _runner.Phase, _runner.Fraction))
-                    _runner.Cancel();
+                if (EditorUtility.DisplayCancelableProgressBar("Expression Basis Generator", _run.Runner.Phase, _run.Runner.Fraction))
+                    _run.Cancel();
                 return;
             }
             EditorUtility.ClearProgressBar();
             EditorApplication.update -= Poll;
-            var runner = _runner;
-            _runner = null;
+            var run = _run;
+            _run = null;
             try
             {
-                var outcome = runner.Task.Result;
+                var outcome = run.Finish();
                 _info = outcome.CorrespondenceNote;
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
-                OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
+                // A regeneration updates the existing asset in place; the preview shows the asset.
+                OutputWriter.Save(mesh, _running, _plan, out var saved, _targetRenderer, _targetMaterials);
                 _previewNames = _resultNames;
-                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _previewNames), mesh, _previewNames);
+                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _previewNames), saved, _previewNames);
                 _previewWeights.Clear();
                 _previewWeights.AddRange(_previewNames.Select(_ => 0f));
                 if (_previewWeights.Count > 0) _previewWeights[0] = 100f;

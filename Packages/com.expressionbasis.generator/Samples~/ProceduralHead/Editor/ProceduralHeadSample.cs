@@ -18,8 +18,17 @@ namespace ExpressionBasis.Samples.Unity
         public static void Write()
         {
             CommandLine.WriteSample(Folder);
-            foreach (var file in Directory.GetFiles(Folder, "*.obj", SearchOption.AllDirectories))
-                AssetDatabase.ImportAsset(file.Replace('\\', '/'));
+            // One import batch for the sample's files (StartAssetEditing … StopAssetEditing, always closed).
+            AssetDatabase.StartAssetEditing();
+            try
+            {
+                foreach (var file in Directory.GetFiles(Folder, "*.obj", SearchOption.AllDirectories))
+                    AssetDatabase.ImportAsset(file.Replace('\\', '/'));
+            }
+            finally
+            {
+                AssetDatabase.StopAssetEditing();
+            }
             EditorUtility.DisplayDialog("Expression Basis Generator",
                 "The sample is in " + Folder + ":\n- source_neutral.obj\n- source_expressions/*.obj (6)\n- target_neutral.obj\n\n" +
                 "Open Window → Expression Basis Generator and drag them in.", "OK");
