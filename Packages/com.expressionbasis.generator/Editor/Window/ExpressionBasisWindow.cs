@@ -36,7 +36,9 @@ namespace ExpressionBasis.Unity.EditorTools
         readonly ExpressionPreview _preview = new ExpressionPreview();
         readonly List<float> _previewWeights = new List<float>();
         List<string> _resultNames = new List<string>();
-        TransferRunner _runner;
+        /// <summary>The expressions the preview shows (those of the last Generate that succeeded).</summary>
+        List<string> _previewNames = new List<string>();
+        WindowRun _run;
         Mesh _targetMesh;
         SkinnedMeshRenderer _targetRenderer;
         Material[] _targetMaterials;
@@ -49,7 +51,9 @@ namespace ExpressionBasis.Unity.EditorTools
 
         void OnDisable()
         {
-            _runner?.Cancel();
+            // Closing (or a reload despite the lock): stop the worker and let reloads happen again.
+            _run?.Abandon();
+            _run = null;
             EditorApplication.update -= Poll;
             _preview.Dispose();
         }
@@ -57,7 +61,7 @@ namespace ExpressionBasis.Unity.EditorTools
         void OnGUI()
         {
             _scroll = EditorGUILayout.BeginScrollView(_scroll);
-            EditorGUI.BeginDisabledGroup(_runner != null);
+            EditorGUI.BeginDisabledGroup(_run != null);
             sourceNeutral = EditorGUILayout.ObjectField("Source neutral (OBJ)", sourceNeutral, typeof(Object), false);
             DrawShapeList();
             targetNeutral = EditorGUILayout.ObjectField("Target neutral", targetNeutral, typeof(Object), true);
@@ -218,32 +222,35 @@ namespace ExpressionBasis.Unity.EditorTools
             _running = s;
             _plan = plan;
             _resultNames = names;
-            _runner = TransferRunner.Start(request);
+            // Assembly reloads wait until the run is collected (WindowRun releases them once, always).
+            _run = WindowRun.Start(request);
             EditorApplication.update += Poll;
         }
 
         void Poll()
         {
-            if (_runner == null) { EditorApplication.update -= Poll; return; }
-            if (!_runner.Task.IsCompleted)
+            if (_run == null) { EditorApplication.update -= Poll; return; }
+            if (!_run.IsCompleted)
             {
-                if (EditorUtility.DisplayCancelableProgressBar("Expression Basis Generator", _runner.Phase, _runner.Fraction))
-                    _runner.Cancel();
+                if (EditorUtility.DisplayCancelableProgressBar("Expression Basis Generator", _run.Runner.Phase, _run.Runner.Fraction))
+                    _run.Cancel();
                 return;
             }
             EditorUtility.ClearProgressBar();
             EditorApplication.update -= Poll;
-            var runner = _runner;
-            _runner = null;
+            var run = _run;
+            _run = null;
             try
             {
-                var outcome = runner.Task.Result;
+                var outcome = run.Finish();
                 _info = outcome.CorrespondenceNote;
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
-                OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
-                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);
+                // A regeneration updates the existing asset in place; the preview shows the asset.
+                OutputWriter.Save(mesh, _running, _plan, out var saved, _targetRenderer, _targetMaterials);
+                _previewNames = _resultNames;
+                _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _previewNames), saved, _previewNames);
                 _previewWeights.Clear();
-                _previewWeights.AddRange(_resultNames.Select(_ => 0f));
+                _previewWeights.AddRange(_previewNames.Select(_ => 0f));
                 if (_previewWeights.Count > 0) _previewWeights[0] = 100f;
             }
             catch (Exception e)
@@ -282,8 +289,8 @@ namespace ExpressionBasis.Unity.EditorTools
         {
             if (!_preview.HasMeshes) return;
             EditorGUILayout.LabelField("Preview (source | target) — drag to orbit, wheel to zoom");
-            for (int i = 0; i < _previewWeights.Count && i < _resultNames.Count; i++)
-                _previewWeights[i] = EditorGUILayout.Slider(_resultNames[i], _previewWeights[i], 0f, 100f);
+            for (int i = 0; i < _previewWeights.Count && i < _previewNames.Count; i++)
+                _previewWeights[i] = EditorGUILayout.Slider(_previewNames[i], _previewWeights[i], 0f, 100f);
             if (GUILayout.Button("Reset weights")) for (int i = 0; i < _previewWeights.Count; i++) _previewWeights[i] = 0f;
             var rect = GUILayoutUtility.GetRect(200f, 100000f, 320f, 320f);
             _preview.Draw(rect, _previewWeights);
