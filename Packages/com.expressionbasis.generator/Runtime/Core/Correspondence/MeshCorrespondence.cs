@@ -69,7 +69,8 @@ namespace ExpressionBasis.Correspondence
         public static void Validate(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles, MarkerSet markers, string file)
         {
             var problems = markers.Validate(source.Length, target.Length);
-            if (problems.Count > 0) throw new MarkerException(file, 0, string.Join("; ", problems));
+            if (problems.Count > 0)
+                throw new MarkerException(file, 0, string.Join("; ", problems) + MarkerCheck.OutOfRangeHint(markers, source.Length, target.Length));
             var sourceValid = ValidTriangles(source, sourceTriangles);
             var targetValid = ValidTriangles(target, targetTriangles);
             var onSource = Touched(source.Length, sourceTriangles, sourceValid);

@@ -45,8 +45,11 @@ namespace ExpressionBasis.Correspondence
         }
 
         /// <summary>Least-squares similarity mapping <paramref name="source"/>[i] onto
-        /// <paramref name="target"/>[i].</summary>
-        public static SimilarityTransform Fit(IReadOnlyList<Vec3> source, IReadOnlyList<Vec3> target)
+        /// <paramref name="target"/>[i]. With <paramref name="allowReflection"/> the sign fix is
+        /// left out: the best fit over rotations and reflections (its <see cref="Rotation"/> may
+        /// then have determinant −1), which the marker check uses to recognise markers swapped
+        /// left/right; never for the transfer itself.</summary>
+        public static SimilarityTransform Fit(IReadOnlyList<Vec3> source, IReadOnlyList<Vec3> target, bool allowReflection = false)
         {
             int n = source.Count;
             if (n != target.Count) throw new ArgumentException("point counts differ");
@@ -74,7 +77,7 @@ namespace ExpressionBasis.Correspondence
             var u = svd.U;
             var vt = svd.VT;
             var sign = Matrix<double>.Build.DenseIdentity(3);
-            if ((u * vt).Determinant() < 0) sign[2, 2] = -1;
+            if (!allowReflection && (u * vt).Determinant() < 0) sign[2, 2] = -1;
             var rm = u * sign * vt;
             double traceDS = 0;
             for (int i = 0; i < 3; i++) traceDS += svd.S[i] * sign[i, i];

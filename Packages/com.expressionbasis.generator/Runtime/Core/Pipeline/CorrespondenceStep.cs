@@ -11,6 +11,27 @@ namespace ExpressionBasis.Pipeline
     /// line (energies and fit) and a progress fraction.</summary>
     public static class CorrespondenceStep
     {
+        /// <summary>
+        /// Before any deformation (and before the correspondence cache is consulted): validates the
+        /// markers against both meshes, then fits the similarity from them and measures each pair's
+        /// residual against the target's bounding-box diagonal (<see cref="MarkerCheck"/>). Markers
+        /// above <see cref="MarkerCheck.RefuseRms"/> stop here with a <see cref="MarkerException"/>
+        /// (exit 3) unless <paramref name="acceptMarkers"/>; the returned check's
+        /// <see cref="MarkerCheck.Warnings"/> are the caller's to pass on (GenerateResult.Warnings).
+        /// </summary>
+        public static MarkerCheck CheckMarkers(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
+                                               MarkerSet markers, string markersName, bool acceptMarkers, TextWriter log)
+        {
+            log ??= TextWriter.Null;
+            MeshCorrespondence.Validate(source, sourceTriangles, target, targetTriangles, markers, markersName);
+            var check = MarkerCheck.Run(source, target, markers, markersName);
+            int worst = check.Worst[0];
+            string name = markers.Pairs[worst].Name != null ? $" (\"{markers.Pairs[worst].Name}\")" : "";
+            log.WriteLine(FormattableString.Invariant(
+                $"markers: residual after their similarity alignment {100 * check.Rms:0.00}% of the target's diagonal (RMS), worst pair {worst + 1}{name} {100 * check.Residuals[worst]:0.00}%"));
+            return check.Enforce(acceptMarkers);
+        }
+
         public static MeshCorrespondence Compute(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
                                                  MarkerSet markers, string markersName, CorrespondenceOptions options,
                                                  TextWriter log, Action<string, double> progress, CancellationToken cancel)
