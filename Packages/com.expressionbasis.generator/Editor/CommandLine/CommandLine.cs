@@ -19,7 +19,7 @@ namespace ExpressionBasis.Pipeline
     {
         public const string GenerateUsage =
 @"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
-                                [--markers M.json | --map map.json] [--no-pin] [--pin-tolerance F]
+                                [--markers M.json [--accept-markers] | --map map.json] [--no-pin] [--pin-tolerance F]
                                 [--no-align] [--report R.json] [--gltf G.gltf] [--preview P.png]
                                 [--threads N] [--quiet]
 
@@ -32,6 +32,10 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --target-neutral T.obj   the new character's neutral face
   --out DIR                output folder (created if needed; inputs are never overwritten)
   --markers M.json         correspondence markers, when the meshes differ in topology
+  --accept-markers         use markers that fit badly: after the similarity alignment from the
+                           markers, an RMS residual above 4% of the target's bounding-box diagonal
+                           is warned about, above 10% refused (exit 3) unless this is given;
+                           markers swapped left/right or written 1-based are recognised
   --map map.json           a saved triangle map (from `expression-basis correspond`)
   --no-pin                 do not hold still vertices at the target neutral
   --pin-tolerance F        a vertex is still if no expression moves it more than F × the
@@ -50,7 +54,7 @@ Exit codes: 0 success, 2 usage error, 3 bad input, 130 interrupted (Ctrl-C), 143
 
         public const string CorrespondUsage =
 @"usage: expression-basis correspond --source-neutral S.obj --target-neutral T.obj --markers M.json --out map.json
-                                  [--no-align] [--report R.json] [--quiet]
+                                  [--accept-markers] [--no-align] [--report R.json] [--quiet]
 
 Computes the correspondence between two meshes of different topology from markers (pairs of
 source and target vertex indices, 0-based in the order of the `v` lines):
@@ -58,7 +62,10 @@ source and target vertex indices, 0-based in the order of the `v` lines):
 It deforms the source onto the target (smoothness, identity and closest-point terms, markers
 held) and saves the triangle map M for `generate --map map.json`. Each round's energy and the
 fit's distance to the target go to stderr and to the report. The meshes may differ in place,
-orientation and unit: the markers' similarity alignment comes first (--no-align: they do not).";
+orientation and unit: the markers' similarity alignment comes first (--no-align: they do not).
+Markers whose residual after that alignment is above 4% of the target's bounding-box diagonal
+(RMS) are warned about, above 10% refused (exit 3) unless --accept-markers, naming the worst
+pairs; markers swapped left/right or written 1-based are recognised.";
 
         public const string MainUsage =
 @"usage: expression-basis <command> [options]
@@ -181,12 +188,13 @@ commands:
         static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err, CancellationToken cancel)
         {
             string source = null, target = null, markers = null, outPath = null, report = null;
-            bool quiet = false, align = true;
+            bool quiet = false, align = true, accept = false;
             for (int i = 0; i < args.Count; i++)
             {
                 switch (args[i])
                 {
                     case "--no-align": align = false; break;
+                    case "--accept-markers": accept = true; break;
                     case "--source-neutral": source = Value(args, ref i); break;
                     case "--target-neutral": target = Value(args, ref i); break;
                     case "--markers": markers = Value(args, ref i); break;
@@ -212,7 +220,9 @@ commands:
             var clock = System.Diagnostics.Stopwatch.StartNew();
             var s = ObjMesh.Read(source, keepLayout: false);
             var t = ObjMesh.Read(target, keepLayout: false);
-            var c = CorrespondenceStep.Compute(s.Positions, s.Triangles, t.Positions, t.Triangles, MarkerSet.Read(markers), markers,
+            var markerSet = MarkerSet.Read(markers);
+            var check = CorrespondenceStep.CheckMarkers(s.Positions, s.Triangles, t.Positions, t.Triangles, markerSet, markers, accept, log);
+            var c = CorrespondenceStep.Compute(s.Positions, s.Triangles, t.Positions, t.Triangles, markerSet, markers,
                                                new CorrespondenceOptions { Align = align }, log, null, cancel);
             AtomicFile.WriteAllText(outPath, Correspondence.MapFile.ToJson(c));
             if (report != null)
@@ -220,11 +230,17 @@ commands:
                 var w = new Json.JsonWriter();
                 w.BeginObject().Property("format", "expression-basis-correspondence-report").Property("version", 1)
                  .Property("pairs", c.Map.Count).Property("propagatedTriangles", c.PropagatedTriangles)
-                 .Property("seconds", clock.Elapsed.TotalSeconds).Name("rounds").BeginArray();
+                 .Property("seconds", clock.Elapsed.TotalSeconds);
+                check.WriteJson(w.Name("markers"));
+                w.Name("warnings").BeginArray();
+                foreach (var warning in check.Warnings) w.String(warning);
+                w.EndArray();
+                w.Name("rounds").BeginArray();
                 foreach (var round in c.Rounds) Correspondence.MapFile.Round(w, round);
                 w.EndArray().EndObject();
                 AtomicFile.WriteAllText(report, w.ToString() + "\n");
             }
+            foreach (var warning in check.Warnings) err.WriteLine("warning: " + warning);
             output.WriteLine($"wrote the correspondence ({c.Map.Count} triangle pairs) to {Path.GetFullPath(outPath)}");
             return ExitCode.Success;
         }
@@ -247,6 +263,7 @@ commands:
                     case "--map": o.MapPath = Value(args, ref i); break;
                     case "--no-pin": o.Pin = false; break;
                     case "--no-align": o.Align = false; break;
+                    case "--accept-markers": o.AcceptMarkers = true; break;
                     case "--quiet": o.Quiet = true; break;
                     case "--threads":
                         var n = Value(args, ref i);

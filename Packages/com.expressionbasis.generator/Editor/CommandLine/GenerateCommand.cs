@@ -29,6 +29,7 @@ namespace ExpressionBasis.Pipeline
                 SourceNeutralFile = o.SourceNeutral,
                 TargetObjFile = o.TargetNeutral,
                 MarkersFile = o.MarkersPath,
+                AcceptMarkers = o.AcceptMarkers,
                 MapFile = o.MapPath,
                 Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads },
             };

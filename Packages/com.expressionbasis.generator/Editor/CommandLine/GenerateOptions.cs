@@ -20,6 +20,9 @@ namespace ExpressionBasis.Pipeline
         public string PreviewPath { get; set; }
         /// <summary>Correspondence markers (different topologies).</summary>
         public string MarkersPath { get; set; }
+        /// <summary>Use markers whose residual after their similarity alignment is above 10% of the
+        /// target's diagonal (refused otherwise).</summary>
+        public bool AcceptMarkers { get; set; }
         /// <summary>A saved triangle map (different topologies).</summary>
         public string MapPath { get; set; }
         /// <summary>Print progress on stderr.</summary>

@@ -31,9 +31,13 @@ namespace ExpressionBasis.Output
                 ["map"] = q.MapFile,
             };
             var c = r.Correspondence;
+            var m = r.MarkerCheck;
             AtomicFile.WriteAllText(_path, TransferReport.ToJson(r.Transfer, r.ShapeNames, r.Timings, inputs, Bounds.Diagonal(r.TargetPositions),
-                c == null ? (Action<JsonWriter>)null : w =>
+                c == null && m == null ? (Action<JsonWriter>)null : w =>
                 {
+                    // The markers' residual after their similarity alignment (RMS and the worst pairs, × the target's diagonal).
+                    if (m != null) m.WriteJson(w.Name("markers"));
+                    if (c == null) return;
                     w.Name("correspondence").BeginObject()
                      .Property("pairs", c.Map.Count)
                      .Property("propagatedTriangles", c.PropagatedTriangles)

@@ -166,6 +166,10 @@ namespace ExpressionBasis.Pipeline
             if (!hasMarkers) throw new InputException(DifferentTopologyMessage(q, r));
 
             var markers = q.Markers ?? MarkerSet.Read(q.MarkersFile);
+            // Before the cache and the deformation: markers that do not fit one similarity are refused (or warned about).
+            r.MarkerCheck = CorrespondenceStep.CheckMarkers(source.Positions, source.Triangles, r.TargetPositions, r.TargetTriangles,
+                                                            markers, q.MarkersLabel, q.AcceptMarkers, Log);
+            r.Warnings.AddRange(r.MarkerCheck.Warnings);
             var options = CorrespondenceOptionsOf(q);
             Func<MeshCorrespondence> compute = () => CorrespondenceStep.Compute(source.Positions, source.Triangles, r.TargetPositions, r.TargetTriangles,
                                                                               markers, q.MarkersLabel, options, Log, Progress, Cancel);
@@ -269,7 +273,6 @@ namespace ExpressionBasis.Pipeline
             var (degrees, axis) = a.AxisAngle();
             Log.WriteLine(FormattableString.Invariant(
                 $"  alignment: scale {a.Scale:G6}, rotation {degrees:F2}° about ({axis.X:F3}, {axis.Y:F3}, {axis.Z:F3}), translation ({a.Translation.X:G4}, {a.Translation.Y:G4}, {a.Translation.Z:G4}); {r.Transfer.PinnedCount} vertices pinned, {r.Transfer.AnchorCount} anchors, {r.Transfer.FreeVertexCount} solved"));
-            foreach (var w in r.Warnings) Log.WriteLine("warning: " + w);
             foreach (var shape in r.Transfer.Shapes)
                 foreach (var p in shape)
                     if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");

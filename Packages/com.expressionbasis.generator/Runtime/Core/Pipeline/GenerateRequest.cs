@@ -31,6 +31,10 @@ namespace ExpressionBasis.Pipeline
         public MarkerSet Markers;
         /// <summary>Names the markers in messages when they did not come from a file.</summary>
         public string MarkersName;
+        /// <summary>Use markers whose residual after the similarity alignment is above
+        /// <see cref="MarkerCheck.RefuseRms"/> of the target's diagonal (--accept-markers); they are
+        /// refused otherwise. Either way such markers are warned about.</summary>
+        public bool AcceptMarkers;
         /// <summary>A saved triangle map instead of markers.</summary>
         public string MapFile;
         /// <summary>Where computed correspondences are kept between runs; null computes every time.</summary>

@@ -44,6 +44,9 @@ namespace ExpressionBasis.Pipeline
 
         /// <summary>The correspondence used (different topologies: computed, cached or loaded); else null.</summary>
         public MeshCorrespondence Correspondence { get; internal set; }
+        /// <summary>How well the markers fit one similarity (their residual, the worst pairs, any
+        /// recognised mistake), when markers were used; else null.</summary>
+        public MarkerCheck MarkerCheck { get; internal set; }
         /// <summary>What the correspondence cache did, when the request had one and markers were used.</summary>
         public CorrespondenceCacheUse? CacheUse { get; internal set; }
         /// <summary>One sentence: how the correspondence was obtained; null for the same topology.</summary>
