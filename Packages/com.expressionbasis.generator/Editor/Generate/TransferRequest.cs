@@ -21,6 +21,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public MarkerSet Markers;
         /// <summary>Names the markers in messages (the asset's path).</summary>
         public string MarkersName = "correspondence markers";
+        /// <summary>Use markers with a residual above 10% of the target's diagonal (the command
+        /// line's --accept-markers); they are refused otherwise.</summary>
+        public bool AcceptMarkers;
         /// <summary>Pinning, its tolerance, alignment and cores: the command line's options.</summary>
         public TransferOptions Transfer = new TransferOptions();
         /// <summary>Where correspondences are kept between runs (the window's and batch mode's:

@@ -65,6 +65,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 },
                 Markers = q.Markers,
                 MarkersName = q.MarkersName,
+                AcceptMarkers = q.AcceptMarkers,
                 CorrespondenceCache = q.CorrespondenceCache,
                 Transfer = q.Transfer,
             };

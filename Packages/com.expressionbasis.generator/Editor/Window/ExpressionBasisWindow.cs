@@ -23,6 +23,7 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] bool pin = true;
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
+        [SerializeField] bool acceptMarkers;
         [SerializeField] bool writeObjs;
         [SerializeField] bool createPrefab = true;
         [SerializeField] bool addToScene = true;
@@ -30,6 +31,8 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] string outputFolder = "Assets/ExpressionBasis";
 
         readonly List<string> _errors = new List<string>();
+        /// <summary>The last Generate's warnings (the job's: loose or mistaken markers, …).</summary>
+        readonly List<string> _warnings = new List<string>();
         /// <summary>Whether the last Generate computed or reused the correspondence; an export's result.</summary>
         string _info;
         readonly VertexCountCache _counts = new VertexCountCache();
@@ -68,6 +71,11 @@ namespace ExpressionBasis.Unity.EditorTools
             if (GUILayout.Button("Export correspondence map…", GUILayout.Width(190f))) exportMap = true;
             EditorGUI.EndDisabledGroup();
             EditorGUILayout.EndHorizontal();
+            EditorGUI.BeginDisabledGroup(markers == null);
+            // Markers whose residual after their similarity alignment is above 10% of the target's
+            // diagonal are refused (above 4%: a warning); ticked, they are used anyway (--accept-markers).
+            acceptMarkers = EditorGUILayout.Toggle("Accept markers with a large residual", acceptMarkers);
+            EditorGUI.EndDisabledGroup();
             pin = EditorGUILayout.Toggle("Pin still vertices", pin);
             EditorGUI.BeginDisabledGroup(!pin);
             pinTolerance = EditorGUILayout.FloatField("Pin tolerance (× diagonal)", pinTolerance);
@@ -95,6 +103,7 @@ namespace ExpressionBasis.Unity.EditorTools
             EditorGUI.EndDisabledGroup();
 
             if (_info != null) EditorGUILayout.HelpBox(_info, MessageType.Info);
+            foreach (var w in _warnings) EditorGUILayout.HelpBox(w, MessageType.Warning);
             foreach (var e in _errors) EditorGUILayout.HelpBox(e, MessageType.Error);
             DrawPreview();
             EditorGUILayout.EndScrollView();
@@ -151,6 +160,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 Pin = pin,
                 PinTolerance = pinTolerance,
                 Align = align,
+                AcceptMarkers = acceptMarkers,
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
                 AddToScene = addToScene,
@@ -195,6 +205,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 // A copy: the asset may change (or Undo) while the worker thread runs.
                 Markers = markers != null ? markers.ToMarkerSet() : null,
                 MarkersName = markers != null ? MarkersName(markers) : null,
+                AcceptMarkers = s.AcceptMarkers,
                 Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
@@ -204,6 +215,7 @@ namespace ExpressionBasis.Unity.EditorTools
         void Generate(GenerateSettings s)
         {
             _errors.Clear();
+            _warnings.Clear();
             _info = null;
             var names = shapes.Select(e => e.Name).ToList();
             var plan = OutputPlan.For(s, names);
@@ -239,6 +251,7 @@ namespace ExpressionBasis.Unity.EditorTools
             {
                 var outcome = runner.Task.Result;
                 _info = outcome.CorrespondenceNote;
+                _warnings.AddRange(outcome.Job.Warnings);
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
                 OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
                 _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);
@@ -258,6 +271,7 @@ namespace ExpressionBasis.Unity.EditorTools
         void ExportMap(GenerateSettings s)
         {
             _errors.Clear();
+            _warnings.Clear();
             _info = null;
             if (s.SourceNeutralPath == null || (s.TargetObjPath == null && !s.TargetIsMesh))
             {
