@@ -169,6 +169,10 @@ namespace ExpressionBasis.Pipeline
             if (!hasMarkers) throw new InputException(DifferentTopologyMessage(q, r));
 
             var markers = q.Markers ?? MarkerSet.Read(q.MarkersFile);
+            // Before the cache and the deformation: markers that do not fit one similarity are refused (or warned about).
+            r.MarkerCheck = CorrespondenceStep.CheckMarkers(source.Positions, source.Triangles, r.TargetPositions, r.TargetTriangles,
+                                                            markers, q.MarkersLabel, q.AcceptMarkers, Log);
+            r.Warnings.AddRange(r.MarkerCheck.Warnings);
             var options = CorrespondenceOptionsOf(q);
             Func<MeshCorrespondence> compute = () => CorrespondenceStep.Compute(source.Positions, source.Triangles, r.TargetPositions, r.TargetTriangles,
                                                                               markers, q.MarkersLabel, options, Log, Progress, Cancel);
