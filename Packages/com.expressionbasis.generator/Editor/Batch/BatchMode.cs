@@ -11,10 +11,9 @@ namespace ExpressionBasis.Unity.EditorTools
     ///   -executeMethod ExpressionBasis.Unity.EditorTools.BatchMode.Generate
     ///   --source-neutral S.obj --source-shapes DIR --target-neutral T.obj --out DIR ...
     /// Same options, messages and exit codes as the expression-basis command line, because both
-    /// go through the core's CommandLine. With --unity-output Assets/DIR (and optionally --prefab,
-    /// --overwrite) it makes the window's outputs instead: the Mesh asset with one blendshape per
-    /// expression and the prefab, through the same TransferRunner and OutputWriter
-    /// (<see cref="BatchUnityOutput"/>).
+    /// go through the shared CommandLine and the core's one GenerateJob. With --unity-output
+    /// Assets/DIR (and optionally --prefab, --overwrite) the job gets one more sink, the window's
+    /// Mesh asset with one blendshape per expression and the prefab (<see cref="BatchUnityOutput"/>).
     /// </summary>
     public static class BatchMode
     {
