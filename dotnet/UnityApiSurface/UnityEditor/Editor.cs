@@ -36,6 +36,7 @@ namespace UnityEditor
         public static float FloatField(string label, float value, params GUILayoutOption[] options) => value;
         public static float Slider(string label, float value, float leftValue, float rightValue, params GUILayoutOption[] options) => value;
         public static void HelpBox(string message, MessageType type) { }
+        public static int Popup(string label, int selectedIndex, string[] displayedOptions, params GUILayoutOption[] options) => selectedIndex;
         public static Rect BeginHorizontal(params GUILayoutOption[] options) => new Rect();
         public static void EndHorizontal() { }
         public static Vector2 BeginScrollView(Vector2 scrollPosition, params GUILayoutOption[] options) => scrollPosition;
@@ -69,6 +70,9 @@ namespace UnityEditor
         public static bool DisplayDialog(string title, string message, string ok, string cancel) => false;
         public static bool DisplayDialog(string title, string message, string ok) => true;
         public static void SetDirty(Object target) { }
+        /// <summary>Editor/Mono/EditorUtility.bindings.cs (both branches): "Determines if an object
+        /// is stored on disk" — assets, and the objects inside a model or prefab asset.</summary>
+        public static bool IsPersistent(Object target) => AssetDatabase.IsPersistent(target);
         public static string OpenFilePanel(string title, string directory, string extension) => "";
         public static string SaveFilePanel(string title, string directory, string defaultName, string extension) => "";
     }
@@ -84,6 +88,9 @@ namespace UnityEditor
         internal static int reloadLocks;
         public static void LockReloadAssemblies() => reloadLocks++;
         public static void UnlockReloadAssemblies() { if (reloadLocks > 0) reloadLocks--; }
+        /// <summary>EditorApplication.bindings.cs (both branches); settable here only, for tests of the glue.</summary>
+        public static bool isPlayingOrWillChangePlaymode => playing;
+        internal static bool playing;
         public static void Exit(int returnValue) => throw new NotSupportedException("EditorApplication.Exit needs the editor");
     }
 
@@ -99,6 +106,12 @@ namespace UnityEditor
         public static void CreateAsset(Object asset, string path)
         {
             if (asset == null) throw new ArgumentNullException(nameof(asset));
+            // The folder must be one the AssetDatabase knows (Scripting Reference,
+            // AssetDatabase.CreateAsset / CreateFolder; the engine throws "Creating asset at path
+            // … failed." from native code otherwise): a folder made on disk behind its back does
+            // not count until it is imported.
+            string folder = path.Contains("/") ? path.Substring(0, path.LastIndexOf('/')) : "";
+            if (!IsValidFolder(folder)) throw new UnityException($"Creating asset at path {path} failed.");
             if (Assets.TryGetValue(path, out var old) && !ReferenceEquals(old, asset))
             {
                 Paths.Remove(old);
@@ -109,7 +122,15 @@ namespace UnityEditor
         }
         public static void AddObjectToAsset(Object objectToAdd, string path) { Paths[objectToAdd] = path; }
         public static void SaveAssets() { }
-        public static string GetAssetPath(Object assetObject) => assetObject != null && Paths.TryGetValue(assetObject, out var p) ? p : "";
+        /// <summary>The asset's path; for a component or child of a model or prefab asset, that
+        /// asset's path (Scripting Reference, AssetDatabase.GetAssetPath); "" for a scene object.</summary>
+        public static string GetAssetPath(Object assetObject)
+        {
+            if (assetObject == null) return "";
+            if (Paths.TryGetValue(assetObject, out var p)) return p;
+            var t = (assetObject as GameObject)?.transform ?? (assetObject as Component)?.transform;
+            return t != null && Paths.TryGetValue(t.root.gameObject, out p) ? p : "";
+        }
         public static T LoadAssetAtPath<T>(string assetPath) where T : Object =>
             Assets.TryGetValue(assetPath, out var o) ? o as T : null;
         public static string GenerateUniqueAssetPath(string path) => path;
@@ -121,8 +142,39 @@ namespace UnityEditor
         internal static int assetEditing;
         public static void StartAssetEditing() => assetEditing++;
         public static void StopAssetEditing() { if (assetEditing > 0) assetEditing--; }
-        public static bool IsValidFolder(string path) => path == "Assets" || path.StartsWith("Assets/", StringComparison.Ordinal);
-        public static string CreateFolder(string parentFolder, string newFolderName) => "";
+        static readonly HashSet<string> Folders = new HashSet<string>(StringComparer.Ordinal) { "Assets" };
+
+        /// <summary>Scripting Reference, AssetDatabase.IsValidFolder: "Given a path to a directory in
+        /// the Assets folder, relative to the project folder, this method will return true if it
+        /// is an existing directory" known to the AssetDatabase: a directory made with
+        /// System.IO.Directory.CreateDirectory and not yet imported is not one.</summary>
+        public static bool IsValidFolder(string path) => path != null && Folders.Contains(path.TrimEnd('/'));
+
+        /// <summary>Scripting Reference, AssetDatabase.CreateFolder: creates
+        /// <paramref name="newFolderName"/> in <paramref name="parentFolder"/> and returns its GUID
+        /// (empty on failure); the name is made unique ("Name 1", as GenerateUniqueAssetPath names
+        /// it) when a folder or file of that name is already there, on disk too. The surface makes
+        /// the directory relative to the working directory (the project root in Unity).</summary>
+        public static string CreateFolder(string parentFolder, string newFolderName)
+        {
+            if (!IsValidFolder(parentFolder)) return "";
+            string path = parentFolder + "/" + newFolderName;
+            for (int n = 1; Folders.Contains(path) || Assets.ContainsKey(path) || System.IO.Directory.Exists(path) || System.IO.File.Exists(path); n++)
+                path = parentFolder + "/" + newFolderName + " " + n;
+            System.IO.Directory.CreateDirectory(path);
+            Folders.Add(path);
+            return Guid.NewGuid().ToString("N");
+        }
+
+        /// <summary>Whether <paramref name="obj"/> is an asset or part of one (a component or child
+        /// of a model or prefab asset): EditorUtility.IsPersistent's answer.</summary>
+        internal static bool IsPersistent(Object obj)
+        {
+            if (obj == null) return false;
+            if (Paths.ContainsKey(obj)) return true;
+            var t = (obj as GameObject)?.transform ?? (obj as Component)?.transform;
+            return t != null && Paths.ContainsKey(t.root.gameObject);
+        }
         public static bool DeleteAsset(string path)
         {
             if (!Assets.TryGetValue(path, out var o)) return false;
@@ -130,7 +182,15 @@ namespace UnityEditor
             Paths.Remove(o);
             return true;
         }
-        public static T GetBuiltinExtraResource<T>(string path) where T : Object => null;
+        static Material s_DefaultMaterial;
+
+        /// <summary>The built-in pipeline's "Default-Material.mat" (a Standard-shader material,
+        /// which draws magenta under URP and HDRP); other names are unknown here.</summary>
+        public static T GetBuiltinExtraResource<T>(string path) where T : Object
+        {
+            if (path != "Default-Material.mat" || typeof(T) != typeof(Material)) return null;
+            return (T)(Object)(s_DefaultMaterial ??= new Material(Shader.Find("Standard")) { name = "Default-Material" });
+        }
     }
 
     /// <summary>Editor/Mono/EditorUtility.cs (both branches).</summary>
@@ -171,10 +231,33 @@ namespace UnityEditor
         }
     }
 
+    /// <summary>Editor/Mono/Undo/Undo.bindings.cs (both branches): operations are recorded in
+    /// the current group; IncrementCurrentGroup starts a new one, SetCurrentGroupName names it,
+    /// CollapseUndoOperations(g) merges every group from g on into g, so one Undo takes back all
+    /// of it. The surface keeps the groups and their operations so that tests can count steps.</summary>
     public static class Undo
     {
-        public static void RecordObject(Object objectToUndo, string name) { }
-        public static void RegisterCreatedObjectUndo(Object objectToUndo, string name) { }
+        internal sealed class Group { public int Index; public string Name = ""; public readonly List<string> Operations = new List<string>(); }
+        internal static readonly List<Group> Groups = new List<Group> { new Group() };
+        static Group Current => Groups[Groups.Count - 1];
+
+        public static void RecordObject(Object objectToUndo, string name) => Current.Operations.Add(name);
+        public static void RegisterCreatedObjectUndo(Object objectToUndo, string name) => Current.Operations.Add(name);
+        public static void IncrementCurrentGroup() => Groups.Add(new Group { Index = Current.Index + 1 });
+        public static int GetCurrentGroup() => Current.Index;
+        public static void SetCurrentGroupName(string name) => Current.Name = name;
+        public static string GetCurrentGroupName() => Current.Name;
+        public static void CollapseUndoOperations(int groupIndex)
+        {
+            int first = Groups.FindIndex(g => g.Index == groupIndex);
+            if (first < 0) return;
+            var into = Groups[first];
+            for (int i = Groups.Count - 1; i > first; i--)
+            {
+                into.Operations.AddRange(Groups[i].Operations);
+                Groups.RemoveAt(i);
+            }
+        }
     }
 
     public enum DragAndDropVisualMode { None = 0, Copy = 1, Link = 2, Move = 16, Generic = 4, Rejected = 32 }
@@ -187,11 +270,27 @@ namespace UnityEditor
         public static void AcceptDrag() { }
     }
 
+    /// <summary>Editor/Mono/Inspector/PreviewRenderUtility.cs (both branches): a camera and two
+    /// lights. The first light keeps its identity rotation (it shines along +z) and the
+    /// scene view's front-light colour; the second is turned to Euler(340, 218, 177).</summary>
     public class PreviewRenderUtility
     {
-        public PreviewRenderUtility() { }
-        public Camera camera => null;
-        public Light[] lights => new Light[0];
+        readonly Camera _camera;
+        readonly Light[] _lights;
+
+        public PreviewRenderUtility()
+        {
+            _camera = new GameObject("PreRenderCamera").AddComponent<Camera>();
+            var l0 = new GameObject("PreRenderLight").AddComponent<Light>();
+            l0.color = new Color(0.769f, 0.769f, 0.769f, 1f);
+            var l1 = new GameObject("PreRenderLight").AddComponent<Light>();
+            l1.transform.rotation = Quaternion.Euler(340, 218, 177);
+            l1.color = new Color(.4f * .7f, .4f * .7f, .45f * .7f, 0f);
+            _lights = new[] { l0, l1 };
+        }
+
+        public Camera camera => _camera;
+        public Light[] lights => new[] { _lights[0], _lights[1] };
         public float cameraFieldOfView { get; set; } = 15f;
         public Color ambientColor { get; set; }
         public void BeginPreview(Rect r, GUIStyle previewBackground) => throw new NotSupportedException("previews need the editor");

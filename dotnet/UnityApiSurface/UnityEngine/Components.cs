@@ -35,6 +35,23 @@ namespace UnityEngine
                 if (c is T t) return t;
             return default;
         }
+
+        /// <summary>This object's components of type T, then its children's, depth first, as
+        /// Runtime/Export/Scripting/GameObject.bindings.cs (GetComponentsInChildren, both branches).</summary>
+        public T[] GetComponentsInChildren<T>(bool includeInactive)
+        {
+            var found = new List<T>();
+            Collect(transform, found);
+            return found.ToArray();
+        }
+
+        public T[] GetComponentsInChildren<T>() => GetComponentsInChildren<T>(false);
+
+        static void Collect<T>(Transform t, List<T> found)
+        {
+            foreach (var c in t.gameObject._components) if (c is T x) found.Add(x);
+            for (int i = 0; i < t.childCount; i++) Collect(t.GetChild(i), found);
+        }
     }
 
     public class Component : Object
@@ -43,6 +60,8 @@ namespace UnityEngine
         public GameObject gameObject => owner;
         public Transform transform => owner?.GetComponent<Transform>();
         public T GetComponent<T>() => owner == null ? default : owner.GetComponent<T>();
+        public T[] GetComponentsInChildren<T>(bool includeInactive) => owner.GetComponentsInChildren<T>(includeInactive);
+        public T[] GetComponentsInChildren<T>() => owner.GetComponentsInChildren<T>(false);
     }
 
     public class Transform : Component
@@ -52,6 +71,26 @@ namespace UnityEngine
         public Vector3 position { get; set; }
         public Quaternion rotation { get; set; } = Quaternion.identity;
         public Vector3 forward => rotation * Vector3.forward;
+
+        // The hierarchy (Runtime/Transform/ScriptBindings/Transform.bindings.cs, both branches):
+        // parent, SetParent, childCount, GetChild.
+        Transform _parent;
+        readonly List<Transform> _children = new List<Transform>();
+
+        public Transform parent { get => _parent; set => SetParent(value); }
+
+        public void SetParent(Transform p)
+        {
+            _parent?._children.Remove(this);
+            _parent = p;
+            p?._children.Add(this);
+        }
+
+        public int childCount => _children.Count;
+
+        public Transform GetChild(int index) => _children[index];
+
+        public Transform root => _parent == null ? this : _parent.root;
     }
 
     public class Behaviour : Component { }
@@ -81,6 +120,22 @@ namespace UnityEngine
     public class SkinnedMeshRenderer : Renderer
     {
         readonly Dictionary<int, float> _weights = new Dictionary<int, float>();
+        Transform[] _bones = new Transform[0];
+
+        /// <summary>The bones that skin the mesh, one per bind pose
+        /// (Runtime/Export/Graphics/GraphicsRenderers.bindings.cs, both branches: <c>extern public
+        /// Transform[] bones { get; set; }</c>, copied in and out as every array property of the
+        /// engine). A new renderer has none: Unity skins a mesh with bind poses and bone weights
+        /// only when <c>bones.Length == sharedMesh.bindposes.Length</c>, else it logs "Bones do not
+        /// match bindpose" and draws it wrongly.</summary>
+        public Transform[] bones
+        {
+            get => (Transform[])_bones.Clone();
+            set => _bones = value == null ? new Transform[0] : (Transform[])value.Clone();
+        }
+
+        /// <summary>GraphicsRenderers.bindings.cs: <c>extern public Transform rootBone { get; set; }</c>; null on a new renderer.</summary>
+        public Transform rootBone { get; set; }
 
         public Mesh sharedMesh { get; set; }
 
@@ -108,7 +163,10 @@ namespace UnityEngine
         public float farClipPlane { get; set; } = 1000f;
     }
 
-    public sealed class Light : Behaviour { }
+    public sealed class Light : Behaviour
+    {
+        public Color color { get; set; }
+    }
 
     /// <summary>Unity's three public constructors, so that overload resolution here is Unity's
     /// (a bare <c>new Material(null)</c> is ambiguous there, and must be here too). Unity throws
@@ -135,6 +193,12 @@ namespace UnityEngine
 
         /// <summary>The surface knows every shader name (the engine would look it up).</summary>
         public static Shader Find(string name) => new Shader { name = name };
+    }
+
+    /// <summary>Runtime/Export/Scripting/UnityEngineObject... UnityException (both branches).</summary>
+    public class UnityException : Exception
+    {
+        public UnityException(string message) : base(message) { }
     }
 
     public static class Debug

@@ -15,8 +15,22 @@ namespace UnityEngine
     {
         Vector3[] _vertices = new Vector3[0];
         Vector3[] _normals = new Vector3[0];
-        Vector2[] _uv = new Vector2[0];
+        // Eight UV channels (Mesh.SetUVs/GetUVs take channel 0–7: Runtime/Export/Graphics/Mesh.cs, both branches).
+        Vector2[][] _uvs = NewUvs();
+        Vector4[] _tangents = new Vector4[0];
+        Color[] _colors = new Color[0];
         Matrix4x4[] _bindposes = new Matrix4x4[0];
+        // Bone weights as the engine keeps them: a count per vertex and the influences in order
+        // (Mesh.bindings.cs: SetBoneWeights, GetBonesPerVertex, GetAllBoneWeights).
+        byte[] _bonesPerVertex = new byte[0];
+        BoneWeight1[] _boneWeights = new BoneWeight1[0];
+
+        static Vector2[][] NewUvs()
+        {
+            var u = new Vector2[8][];
+            for (int i = 0; i < 8; i++) u[i] = new Vector2[0];
+            return u;
+        }
         readonly List<int[]> _submeshes = new List<int[]> { new int[0] };
         readonly List<Shape> _shapes = new List<Shape>();
 
@@ -49,8 +63,83 @@ namespace UnityEngine
 
         public Vector2[] uv
         {
-            get => (Vector2[])_uv.Clone();
-            set => _uv = CheckLength(value, "uv");
+            get => (Vector2[])_uvs[0].Clone();
+            set => _uvs[0] = CheckLength(value, "uv");
+        }
+
+        /// <summary>Mesh.cs: <c>public Vector4[] tangents</c> (a copy either way; the length must be 0 or the vertex count).</summary>
+        public Vector4[] tangents
+        {
+            get => (Vector4[])_tangents.Clone();
+            set => _tangents = CheckLength(value, "tangents");
+        }
+
+        /// <summary>Mesh.cs: <c>public Color[] colors</c>.</summary>
+        public Color[] colors
+        {
+            get => (Color[])_colors.Clone();
+            set => _colors = CheckLength(value, "colors");
+        }
+
+        /// <summary>Mesh.bindings.cs: <c>SetBoneWeights(NativeArray&lt;byte&gt; bonesPerVertex,
+        /// NativeArray&lt;BoneWeight1&gt; weights)</c>: any number of influences per vertex (sorted by
+        /// weight, as Unity requires); empty arrays remove the bone weights.</summary>
+        public void SetBoneWeights(Unity.Collections.NativeArray<byte> bonesPerVertex, Unity.Collections.NativeArray<BoneWeight1> weights)
+        {
+            var counts = bonesPerVertex.ToArray();
+            var all = weights.ToArray();
+            if (counts.Length != 0 && counts.Length != _vertices.Length)
+                throw new ArgumentException("Mesh.SetBoneWeights: bonesPerVertex must have one count per vertex");
+            int sum = 0;
+            foreach (var c in counts) sum += c;
+            if (sum != all.Length) throw new ArgumentException("Mesh.SetBoneWeights: the weights must add up to the bonesPerVertex counts");
+            _bonesPerVertex = counts;
+            _boneWeights = all;
+        }
+
+        /// <summary>Mesh.bindings.cs: the counts per vertex, empty when the mesh has no bone weights.</summary>
+        public Unity.Collections.NativeArray<byte> GetBonesPerVertex() => Unity.Collections.NativeArray<byte>.Wrap((byte[])_bonesPerVertex.Clone());
+
+        /// <summary>Mesh.bindings.cs: every influence, vertex by vertex.</summary>
+        public Unity.Collections.NativeArray<BoneWeight1> GetAllBoneWeights() => Unity.Collections.NativeArray<BoneWeight1>.Wrap((BoneWeight1[])_boneWeights.Clone());
+
+        /// <summary>Mesh.cs: <c>public BoneWeight[] boneWeights</c>, the four strongest influences per
+        /// vertex; setting it replaces every bone weight (an empty array removes them).</summary>
+        public BoneWeight[] boneWeights
+        {
+            get
+            {
+                if (_bonesPerVertex.Length == 0) return new BoneWeight[0];
+                var r = new BoneWeight[_bonesPerVertex.Length];
+                int k = 0;
+                for (int v = 0; v < r.Length; v++)
+                {
+                    int n = _bonesPerVertex[v];
+                    var w = new BoneWeight();
+                    if (n > 0) { w.weight0 = _boneWeights[k].weight; w.boneIndex0 = _boneWeights[k].boneIndex; }
+                    if (n > 1) { w.weight1 = _boneWeights[k + 1].weight; w.boneIndex1 = _boneWeights[k + 1].boneIndex; }
+                    if (n > 2) { w.weight2 = _boneWeights[k + 2].weight; w.boneIndex2 = _boneWeights[k + 2].boneIndex; }
+                    if (n > 3) { w.weight3 = _boneWeights[k + 3].weight; w.boneIndex3 = _boneWeights[k + 3].boneIndex; }
+                    r[v] = w;
+                    k += n;
+                }
+                return r;
+            }
+            set
+            {
+                if (value == null || value.Length == 0) { _bonesPerVertex = new byte[0]; _boneWeights = new BoneWeight1[0]; return; }
+                CheckLength(value, "boneWeights");
+                var counts = new byte[value.Length];
+                var all = new List<BoneWeight1>();
+                for (int v = 0; v < value.Length; v++)
+                {
+                    var b = value[v];
+                    foreach (var (w, i) in new[] { (b.weight0, b.boneIndex0), (b.weight1, b.boneIndex1), (b.weight2, b.boneIndex2), (b.weight3, b.boneIndex3) })
+                        if (w > 0) { all.Add(new BoneWeight1 { weight = w, boneIndex = i }); counts[v]++; }
+                }
+                _bonesPerVertex = counts;
+                _boneWeights = all.ToArray();
+            }
         }
 
         /// <summary>Skinning bind poses (one per bone); kept so that tests can see a copy keeps them.</summary>
@@ -92,8 +181,15 @@ namespace UnityEngine
         public void SetNormals(List<Vector3> inNormals) => normals = inNormals.ToArray();
         public void SetUVs(int channel, List<Vector2> uvs)
         {
-            if (channel != 0) throw new NotSupportedException("the API surface stores UV channel 0 only");
-            uv = uvs.ToArray();
+            if (channel < 0 || channel > 7) throw new ArgumentException("The uv index is invalid. Must be in the range 0 to 7.");
+            _uvs[channel] = CheckLength(uvs.ToArray(), "uv" + channel);
+        }
+
+        public void GetUVs(int channel, List<Vector2> uvs)
+        {
+            if (channel < 0 || channel > 7) throw new ArgumentException("The uv index is invalid. Must be in the range 0 to 7.");
+            uvs.Clear();
+            uvs.AddRange(_uvs[channel]);
         }
 
         public int[] GetTriangles(int submesh) => (int[])SubMesh(submesh).Clone();
@@ -158,15 +254,20 @@ namespace UnityEngine
             s.Tangents.Add((Vector3[])deltaTangents?.Clone());
         }
 
-        // Object.Instantiate of a mesh: every array, submesh and blend shape frame, copied.
+        // Object.Instantiate of a mesh (Scripting Reference, Object.Instantiate: "a copy of the object"):
+        // every array (vertices, normals, tangents, colours, all eight UV channels, bind poses,
+        // bone weights with any number per vertex), submesh and blend shape frame, copied.
         internal override Object CloneForInstantiate()
         {
             var c = new Mesh
             {
                 name = name, hideFlags = hideFlags, indexFormat = indexFormat,
                 _vertices = (Vector3[])_vertices.Clone(), _normals = (Vector3[])_normals.Clone(),
-                _uv = (Vector2[])_uv.Clone(), _bindposes = (Matrix4x4[])_bindposes.Clone(),
+                _bindposes = (Matrix4x4[])_bindposes.Clone(),
+                _tangents = (Vector4[])_tangents.Clone(), _colors = (Color[])_colors.Clone(),
+                _bonesPerVertex = (byte[])_bonesPerVertex.Clone(), _boneWeights = (BoneWeight1[])_boneWeights.Clone(),
             };
+            for (int i = 0; i < 8; i++) c._uvs[i] = (Vector2[])_uvs[i].Clone();
             c._submeshes.Clear();
             foreach (var t in _submeshes) c._submeshes.Add((int[])t.Clone());
             foreach (var sh in _shapes)
@@ -188,7 +289,8 @@ namespace UnityEngine
             var c = (Mesh)source.CloneForInstantiate();
             name = c.name;
             indexFormat = c.indexFormat;
-            _vertices = c._vertices; _normals = c._normals; _uv = c._uv; _bindposes = c._bindposes;
+            _vertices = c._vertices; _normals = c._normals; _uvs = c._uvs; _bindposes = c._bindposes;
+            _tangents = c._tangents; _colors = c._colors; _bonesPerVertex = c._bonesPerVertex; _boneWeights = c._boneWeights;
             _submeshes.Clear(); _submeshes.AddRange(c._submeshes);
             _shapes.Clear(); _shapes.AddRange(c._shapes);
         }
