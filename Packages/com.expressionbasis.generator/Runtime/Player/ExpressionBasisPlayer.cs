@@ -29,6 +29,8 @@ namespace ExpressionBasis.Unity
         BlendShapeWeightMap _map;
         /// <summary>The weight last sent to the renderer, per blendshape index; NaN for never.</summary>
         float[] _applied = new float[0];
+        /// <summary>Scratch for <see cref="ListMatchesMesh"/>, kept so that Update allocates nothing.</summary>
+        bool[] _seen = new bool[0];
 
         public IReadOnlyList<ExpressionWeight> Expressions => expressions;
 
@@ -49,8 +51,12 @@ namespace ExpressionBasis.Unity
             var old = new Dictionary<string, float>();
             foreach (var e in expressions) if (e != null && e.Name != null) old[e.Name] = e.Weight;
             expressions.Clear();
-            foreach (var n in _map.Names)
-                expressions.Add(new ExpressionWeight(n, old.TryGetValue(n, out float w) ? w : 0f));
+            // A shape not listed yet starts at the renderer's own weight (what the artist set), not 0.
+            for (int i = 0; i < _map.Names.Count; i++)
+            {
+                string n = _map.Names[i];
+                expressions.Add(new ExpressionWeight(n, old.TryGetValue(n, out float w) ? w : _renderer.GetBlendShapeWeight(i)));
+            }
             _applied = new float[_map.Names.Count];
             for (int i = 0; i < _applied.Length; i++) _applied[i] = float.NaN;
             Apply(false);
@@ -117,7 +123,9 @@ namespace ExpressionBasis.Unity
         bool ListMatchesMesh()
         {
             if (expressions.Count != _map.Names.Count) return false;
-            var seen = new bool[_map.Names.Count];
+            if (_seen.Length != _map.Names.Count) _seen = new bool[_map.Names.Count];
+            var seen = _seen;
+            System.Array.Clear(seen, 0, seen.Length);
             foreach (var e in expressions)
             {
                 int i = e == null ? -1 : _map.IndexOf(e.Name);

@@ -120,5 +120,33 @@ namespace ExpressionBasis.Unity.Tests
             Assert.That(smr.GetBlendShapeWeight(1), Is.EqualTo(0f), "an explicit reset shows the neutral");
         }
 
-    }
+    
+        [Test]
+        public void NewPlayerKeepsTheWeightsTheArtistSetOnTheRenderer()
+        {
+            var smr = Character("smile", "blink");
+            smr.SetBlendShapeWeight(0, 30f);
+            smr.SetBlendShapeWeight(1, 80f);
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            Assert.That(smr.GetBlendShapeWeight(0), Is.EqualTo(30f), "not overwritten with 0");
+            Assert.That(smr.GetBlendShapeWeight(1), Is.EqualTo(80f));
+            Assert.That(player.GetWeight("smile"), Is.EqualTo(30f), "the sliders start where the renderer is");
+            Assert.That(player.GetWeight("blink"), Is.EqualTo(80f));
+        }
+
+        [Test]
+        public void UpdateAllocatesNothing()
+        {
+            var smr = Character("smile", "blink", "jaw");
+            var player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            player.SetWeight("jaw", 20f);
+            var update = (System.Action)System.Delegate.CreateDelegate(typeof(System.Action), player,
+                typeof(ExpressionBasisPlayer).GetMethod("Update", BindingFlags.Instance | BindingFlags.NonPublic));
+            update(); // warm up
+            long before = System.GC.GetAllocatedBytesForCurrentThread();
+            for (int i = 0; i < 100; i++) update();
+            long allocated = System.GC.GetAllocatedBytesForCurrentThread() - before;
+            Assert.That(allocated, Is.EqualTo(0), "bytes allocated by 100 frames");
+        }
+}
 }
