@@ -38,7 +38,10 @@ namespace ExpressionBasis.Unity.EditorTools
         /// (<see cref="GenerateSettings.AssignToTarget"/>, undoable) or makes the prefab and the
         /// scene object the settings ask for. The caller has already confirmed replacing existing
         /// paths and blendshapes. Returns the scene object that now shows the mesh, if any.</summary>
-        /// <param name="targetRenderer">The target's SkinnedMeshRenderer, when it has one.</param>
+        /// <param name="targetRenderer">The target's SkinnedMeshRenderer, when it has one: assigned
+        /// to (<see cref="GenerateSettings.AssignToTarget"/>), or else the rig whose bones and root
+        /// bone skin the new object. Without one (a Mesh asset as the target, or a renderer inside
+        /// a model asset), a mesh with bind poses is saved unskinned (<see cref="SkinnedTo"/>).</param>
         /// <param name="targetMaterials">The target renderer's materials (one per submesh), reused
         /// by a new scene object; null for an OBJ target (Unity's default material).</param>
         public static GameObject Save(Mesh mesh, GenerateSettings s, OutputPlan plan, SkinnedMeshRenderer targetRenderer = null, Material[] targetMaterials = null) =>
@@ -50,15 +53,22 @@ namespace ExpressionBasis.Unity.EditorTools
         /// case <paramref name="mesh"/> has been destroyed (<see cref="SaveMeshAsset"/>).</param>
         public static GameObject Save(Mesh mesh, GenerateSettings s, OutputPlan plan, out Mesh asset, SkinnedMeshRenderer targetRenderer = null, Material[] targetMaterials = null)
         {
+            // One Generate is one Undo step (Undo.bindings.cs: IncrementCurrentGroup,
+            // SetCurrentGroupName, CollapseUndoOperations).
+            Undo.IncrementCurrentGroup();
+            Undo.SetCurrentGroupName(UndoName);
+            int undoGroup = Undo.GetCurrentGroup();
             EnsureFolder(s.OutputFolder);
+            bool assign = s.AssignToTarget && targetRenderer != null;
+            var rig = assign ? null : SkinnedTo(mesh, targetRenderer);
             asset = SaveMeshAsset(mesh, plan.MeshAssetPath);
             ImportTogether(plan.ObjPaths);
             GameObject shown = null;
-            if (s.AssignToTarget && targetRenderer != null)
+            if (assign)
                 shown = AssignToRenderer(targetRenderer, asset).gameObject;
             else if (s.CreatePrefab || s.AddToScene)
             {
-                var go = CreateCharacter(asset, s.TargetName, targetMaterials);
+                var go = CreateCharacter(asset, s.TargetName, targetMaterials, rig);
                 if (s.CreatePrefab && s.AddToScene)
                     // The scene object becomes an instance of the prefab (SaveAsPrefabAsset would
                     // leave it a plain copy that later edits of the prefab never reach).
@@ -68,7 +78,25 @@ namespace ExpressionBasis.Unity.EditorTools
                 else Object.DestroyImmediate(go);
             }
             AssetDatabase.SaveAssets();
+            Undo.CollapseUndoOperations(undoGroup);
             return shown;
+        }
+
+        /// <summary>The renderer whose bones will skin a new object showing <paramref name="mesh"/>:
+        /// <paramref name="rig"/>, when it is a scene object with one bone per bind pose. Otherwise,
+        /// when the mesh has bind poses, they and its bone weights are cleared: a SkinnedMeshRenderer
+        /// with bind poses but no matching <c>bones</c> logs "Bones do not match bindpose" and
+        /// draws the mesh wrongly. Returns null then.</summary>
+        public static SkinnedMeshRenderer SkinnedTo(Mesh mesh, SkinnedMeshRenderer rig)
+        {
+            int bindposes = mesh.bindposes.Length;
+            if (rig != null && !EditorUtility.IsPersistent(rig) && bindposes > 0 && rig.bones.Length == bindposes) return rig;
+            if (bindposes > 0 || mesh.GetBonesPerVertex().Length > 0)
+            {
+                mesh.bindposes = new Matrix4x4[0];
+                mesh.boneWeights = new BoneWeight[0];
+            }
+            return null;
         }
 
         /// <summary>Saves <paramref name="mesh"/> as the asset at <paramref name="path"/> and returns
@@ -138,17 +166,34 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <summary>A new object with a SkinnedMeshRenderer showing <paramref name="mesh"/> (one
         /// material per submesh: <paramref name="materials"/> where it has one for that submesh,
         /// else Unity's default material) and an <see cref="ExpressionBasisPlayer"/>.</summary>
-        public static GameObject CreateCharacter(Mesh mesh, string name, Material[] materials = null)
+        /// <param name="rig">The target's renderer whose <c>bones</c> and <c>rootBone</c> skin the new
+        /// object (<see cref="SkinnedTo"/>), or null for an unskinned mesh.</param>
+        public static GameObject CreateCharacter(Mesh mesh, string name, Material[] materials = null, SkinnedMeshRenderer rig = null)
         {
             var go = new GameObject((string.IsNullOrEmpty(name) ? "Target" : name) + " (Expression Basis)");
             var smr = go.AddComponent<SkinnedMeshRenderer>();
             smr.sharedMesh = mesh;
+            if (rig != null)
+            {
+                smr.bones = rig.bones;
+                smr.rootBone = rig.rootBone;
+            }
             smr.sharedMaterials = MaterialSlots.For(mesh.subMeshCount, materials, DefaultMaterial());
             go.AddComponent<ExpressionBasisPlayer>().Refresh();
             return go;
         }
 
-        public static Material DefaultMaterial() => AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+        /// <summary>The active render pipeline's default material (GraphicsSettings.currentRenderPipeline).</summary>
+        public static Material DefaultMaterial() => DefaultMaterial(UnityEngine.Rendering.GraphicsSettings.currentRenderPipeline);
+
+        /// <summary>The default material of <paramref name="pipeline"/> (RenderPipelineAsset.defaultMaterial:
+        /// URP's and HDRP's Lit), else the built-in pipeline's Default-Material, which draws
+        /// magenta under URP and HDRP.</summary>
+        public static Material DefaultMaterial(UnityEngine.Rendering.RenderPipelineAsset pipeline)
+        {
+            var own = pipeline != null ? pipeline.defaultMaterial : null;
+            return own != null ? own : AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+        }
 
         /// <summary>Creates Assets/a/b/... one level at a time, as AssetDatabase requires.</summary>
         public static void EnsureFolder(string folder)

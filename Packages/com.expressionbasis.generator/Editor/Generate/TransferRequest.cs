@@ -33,5 +33,12 @@ namespace ExpressionBasis.Unity.EditorTools
         public List<ExpressionBasis.Pipeline.IResultSink> Sinks = new List<ExpressionBasis.Pipeline.IResultSink>();
         /// <summary>Full paths of the OBJ per expression to write, or empty.</summary>
         public List<string> ObjOutputFiles = new List<string>();
+        /// <summary>The project folder (Assets/…) the results go to; made through the AssetDatabase
+        /// on the main thread before the worker starts (<see cref="WindowRun.Start(TransferRequest)"/>),
+        /// so that the worker's OBJ files land in a folder Unity knows. Null: none.</summary>
+        public string OutputFolder;
+        /// <summary>The meshes the markers were placed on (<see cref="CorrespondenceMarkers.MadeFor"/>);
+        /// null when the asset does not say.</summary>
+        public MarkerMeshes MarkersMadeFor;
     }
 }

@@ -43,6 +43,7 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <summary>The transfer itself, synchronous (also what the tests call).</summary>
         public TransferOutcome Run(TransferRequest q, CancellationToken cancel)
         {
+            CheckMarkersAreForTheseMeshes(q);
             var job = new GenerateJob { Progress = Report, Cancel = cancel };
             var result = job.Run(JobRequest(q));
             return TransferOutcome.From(result, q.TargetMesh);
@@ -102,6 +103,28 @@ namespace ExpressionBasis.Unity.EditorTools
             if (!q.CorrespondenceCache.Export(key, MeshFingerprint.Of(source.VertexCount, source.Triangles),
                                               MeshFingerprint.Of(targetPositions.Length, targetTriangles), destination))
                 throw new InputException("no correspondence has been computed yet for these meshes and markers: press Generate (it computes the correspondence and caches it), then export");
+        }
+
+        /// <summary>Refuses markers that were placed on other meshes than the request's (their
+        /// fingerprints, <see cref="MarkerMeshes"/>), when the markers are used at all (the meshes
+        /// differ in topology). Markers that do not record their meshes are not checked.</summary>
+        public static void CheckMarkersAreForTheseMeshes(TransferRequest q)
+        {
+            if (q.Markers == null || q.MarkersMadeFor == null) return;
+            var source = MarkerMeshes.OfObjFile(q.SourceNeutralFile);
+            var target = q.TargetObjFile != null ? MarkerMeshes.OfObjFile(q.TargetObjFile) : MarkerMeshes.OfWelded(q.TargetMesh);
+            if (source.Equals(target)) return; // same topology: vertex i is vertex i, the markers are not used
+            string why = q.MarkersMadeFor.Mismatch(ProjectPath(q.SourceNeutralFile), source,
+                q.TargetObjFile != null ? ProjectPath(q.TargetObjFile) : q.TargetName, target);
+            if (why != null) throw new InputException($"Correspondence markers: {q.MarkersName}: {why}");
+        }
+
+        /// <summary>Assets/… for a file inside the project (the working directory), else the full path.</summary>
+        static string ProjectPath(string file)
+        {
+            string root = System.IO.Directory.GetCurrentDirectory().Replace('\\', '/').TrimEnd('/') + "/";
+            string f = file.Replace('\\', '/');
+            return f.StartsWith(root, StringComparison.Ordinal) ? f.Substring(root.Length) : f;
         }
 
         void Report(string phase, double fraction)

@@ -18,13 +18,61 @@ namespace ExpressionBasis.Unity
         [SerializeField] Object sourceMesh;
         [SerializeField] Object targetMesh;
         [SerializeField] List<SerializedMarkerPair> pairs = new List<SerializedMarkerPair>();
+        // The meshes the indices refer to (MarkerMeshes), recorded when pairs are placed.
+        [SerializeField] string madeForSourcePath;
+        [SerializeField] int madeForSourceVertices = -1;
+        [SerializeField] int madeForSourceTriangles;
+        [SerializeField] ulong madeForSourceHash;
+        [SerializeField] string madeForTargetPath;
+        [SerializeField] int madeForTargetVertices = -1;
+        [SerializeField] int madeForTargetTriangles;
+        [SerializeField] ulong madeForTargetHash;
 
         PairView _view;
 
         public Object SourceMesh { get => sourceMesh; set => sourceMesh = value; }
-        public Object TargetMesh { get => targetMesh; set => targetMesh = value; }
+        /// <summary>The target: an OBJ asset or a Mesh asset. A scene object (a GameObject or a
+        /// renderer) is replaced by the Mesh asset it shows, since an asset cannot keep a reference
+        /// to a scene object (Unity serializes it as missing); one whose mesh is not an asset
+        /// either is refused (ArgumentException).</summary>
+        public Object TargetMesh { get => targetMesh; set => targetMesh = AssetFor(value); }
+
+        /// <summary>What <see cref="TargetMesh"/> stores for <paramref name="value"/>: itself when it
+        /// is an asset, else the Mesh asset it shows; throws ArgumentException when there is none.</summary>
+        public static Object AssetFor(Object value)
+        {
+            if (value == null || UnityEditor.EditorUtility.IsPersistent(value)) return value;
+            var mesh = EditorTools.TargetResolver.MeshOf(value);
+            if (mesh != null && UnityEditor.EditorUtility.IsPersistent(mesh)) return mesh;
+            throw new System.ArgumentException($"{value.name} is not an asset and shows no Mesh asset: a marker asset can only refer to assets. " +
+                                               "Use the model's OBJ or Mesh asset (or save the mesh as an asset first).");
+        }
         /// <summary>The pairs as the core's <see cref="MarkerPair"/>, read through (no copy).</summary>
         public IReadOnlyList<MarkerPair> Pairs => _view ??= new PairView(this);
+
+        /// <summary>The meshes (asset path and fingerprint) the pairs' indices refer to, or null when
+        /// the asset does not record them (made before they were recorded, or only imported from a file).</summary>
+        public MarkerMeshes MadeFor =>
+            madeForSourceVertices < 0 || madeForTargetVertices < 0 ? null : new MarkerMeshes
+            {
+                SourcePath = madeForSourcePath,
+                Source = new MeshFingerprint(madeForSourceVertices, madeForSourceTriangles, madeForSourceHash),
+                TargetPath = madeForTargetPath,
+                Target = new MeshFingerprint(madeForTargetVertices, madeForTargetTriangles, madeForTargetHash),
+            };
+
+        /// <summary>Records the meshes the pairs are placed on (the marker window, on each new pair).</summary>
+        public void RecordMeshes(string sourcePath, MeshFingerprint source, string targetPath, MeshFingerprint target)
+        {
+            madeForSourcePath = sourcePath;
+            madeForSourceVertices = source.Vertices;
+            madeForSourceTriangles = source.Triangles;
+            madeForSourceHash = source.Hash;
+            madeForTargetPath = targetPath;
+            madeForTargetVertices = target.Vertices;
+            madeForTargetTriangles = target.Triangles;
+            madeForTargetHash = target.Hash;
+        }
 
         public void Add(MarkerPair pair) => pairs.Add(pair);
         public void RemoveAt(int index) => pairs.RemoveAt(index);

@@ -12,6 +12,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public static bool SetMeshes(CorrespondenceMarkers markers, UnityEngine.Object source, UnityEngine.Object target,
                                      Action<CorrespondenceMarkers> record)
         {
+            // A scene object as the target stands for its Mesh asset (refused before anything is
+            // recorded when it has none), so a repaint with the same scene object changes nothing.
+            target = CorrespondenceMarkers.AssetFor(target);
             // Unity's != (a destroyed object equals null), as the engine compares objects.
             bool sourceChanged = markers.SourceMesh != source;
             bool targetChanged = markers.TargetMesh != target;

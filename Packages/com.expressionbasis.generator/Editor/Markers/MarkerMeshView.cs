@@ -19,6 +19,10 @@ namespace ExpressionBasis.Unity.EditorTools
         public int[] FirstCopy;
         public Vector3 Offset;
         public float Radius;
+        /// <summary>The shown mesh's asset path and its fingerprint in the markers' index space
+        /// (<see cref="MarkerMeshes"/>), recorded in the marker asset with each pair.</summary>
+        public string Path;
+        public ExpressionBasis.Correspondence.MeshFingerprint Fingerprint;
 
         public static MarkerMeshView Create(Object asset, string label, float side)
         {
@@ -26,16 +30,26 @@ namespace ExpressionBasis.Unity.EditorTools
             string path = AssetDatabase.GetAssetPath(asset);
             Mesh mesh;
             UnityMeshLayout layout;
-            if (ShapeList.IsObj(path)) mesh = UnityMeshBuilder.FromObj(ObjMesh.Read(Path.GetFullPath(path)), out layout);
+            ExpressionBasis.Correspondence.MeshFingerprint fingerprint;
+            // An OBJ asset is read from its file (the file's vertex order); a Mesh (also one
+            // imported from an OBJ) is Unity's, welded by position, as Generate uses it.
+            if (ShapeList.IsObj(path) && !(asset is Mesh))
+            {
+                var obj = ObjMesh.Read(System.IO.Path.GetFullPath(path));
+                mesh = UnityMeshBuilder.FromObj(obj, out layout);
+                fingerprint = ExpressionBasis.Correspondence.MeshFingerprint.Of(obj.VertexCount, obj.Triangles);
+            }
             else
             {
                 var source = TargetResolver.MeshOf(asset);
                 if (source == null) return null;
-                layout = MeshWelder.Weld(source).Layout;
+                var welded = MeshWelder.Weld(source);
+                layout = welded.Layout;
+                fingerprint = MarkerMeshes.OfWelded(welded);
                 mesh = UnityMeshBuilder.CreateMesh(layout, source.name);
             }
             mesh.hideFlags = HideFlags.HideAndDontSave;
-            var view = new MarkerMeshView { Layout = layout, Vertices = layout.Vertices };
+            var view = new MarkerMeshView { Layout = layout, Vertices = layout.Vertices, Path = path, Fingerprint = fingerprint };
             MeshBounds.Sphere(view.Vertices, out var center, out view.Radius);
             view.Offset = new Vector3(side * 1.2f * view.Radius, 0f, 0f) - center;
             view.FirstCopy = new int[layout.PositionCount];

@@ -38,8 +38,14 @@ namespace ExpressionBasis.Unity.EditorTools
             var targetMesh = EditorGUILayout.ObjectField("Target mesh", markers.TargetMesh, typeof(Object), true);
             // Only a real change is recorded: OnGUI runs on every event, and an Undo step (or a
             // dirty asset) per repaint would be noise.
-            if (MarkerEdits.SetMeshes(markers, sourceMesh, targetMesh, m => Undo.RecordObject(m, "Set Marker Meshes")))
-                EditorUtility.SetDirty(markers);
+            // A scene object as the target is stored as the Mesh asset it shows (an asset cannot
+            // keep a scene reference); one without a Mesh asset is refused with the reason.
+            try
+            {
+                if (MarkerEdits.SetMeshes(markers, sourceMesh, targetMesh, m => Undo.RecordObject(m, "Set Marker Meshes")))
+                    EditorUtility.SetDirty(markers);
+            }
+            catch (System.ArgumentException e) { _message = e.Message; }
             EditorGUILayout.BeginHorizontal();
             if (GUILayout.Button(_source == null ? "Show meshes in Scene view" : "Hide meshes")) { if (_source == null) ShowMeshes(); else HideMeshes(); }
             if (GUILayout.Button("Import JSON…")) Import();
@@ -48,8 +54,13 @@ namespace ExpressionBasis.Unity.EditorTools
             EditorGUILayout.LabelField(_pendingSource < 0 ? "Click a source vertex." : $"Source vertex {_pendingSource} chosen: click the target vertex.");
             if (_message != null) EditorGUILayout.HelpBox(_message, MessageType.Error);
             if (_source != null && _target != null)
+            {
                 foreach (var p in markers.Validate(_source.Layout.PositionCount, _target.Layout.PositionCount))
                     EditorGUILayout.HelpBox(p, MessageType.Warning);
+                string other = markers.Pairs.Count > 0 && markers.MadeFor != null
+                    ? markers.MadeFor.Mismatch(_source.Path, _source.Fingerprint, _target.Path, _target.Fingerprint) : null;
+                if (other != null) EditorGUILayout.HelpBox("These markers: " + other, MessageType.Warning);
+            }
 
             _scroll = EditorGUILayout.BeginScrollView(_scroll);
             for (int i = 0; i < markers.Pairs.Count; i++)
@@ -110,6 +121,9 @@ namespace ExpressionBasis.Unity.EditorTools
             {
                 Undo.RecordObject(markers, "Add Marker");
                 markers.Add(new MarkerPair(_pendingSource, t));
+                // The indices are the shown meshes': record which meshes (path and layout), so
+                // that Generate refuses the markers for any other mesh or vertex order.
+                markers.RecordMeshes(_source.Path, _source.Fingerprint, _target.Path, _target.Fingerprint);
                 EditorUtility.SetDirty(markers);
                 _pendingSource = -1;
             }

@@ -70,22 +70,34 @@ namespace ExpressionBasis.Unity.EditorTools
             if (_utility == null)
             {
                 _utility = new PreviewRenderUtility();
-                _material = AssetDatabase.GetBuiltinExtraResource<Material>("Default-Material.mat");
+                _material = OutputWriter.DefaultMaterial();
                 _utility.cameraFieldOfView = FieldOfView;
                 _utility.ambientColor = Ambient;
             }
             Pose(weights);
 
             _utility.BeginPreview(rect, GUIStyle.none);
-            var cam = _utility.camera;
-            cam.transform.position = _orbit.Position;
-            cam.transform.rotation = _orbit.Rotation;
-            cam.nearClipPlane = 0.01f;
-            cam.farClipPlane = 100f;
+            Place(_utility, _orbit);
             if (_sourceShown != null) DrawFramed(_sourceShown, _sourceFrame);
             DrawFramed(_targetShown, _targetFrame);
             _utility.Render();
             _utility.EndAndDrawPreview(rect);
+        }
+
+        /// <summary>Puts the utility's camera where the orbit says, and its key light (the first;
+        /// PreviewRenderUtility.cs leaves it at the identity rotation, shining along +z, while the
+        /// orbit's camera starts looking along −z at the face) turned with the camera, so that it
+        /// lights the side the camera sees, a little from above and to the side.</summary>
+        public static void Place(PreviewRenderUtility utility, OrbitCamera orbit)
+        {
+            var cam = utility.camera;
+            cam.transform.position = orbit.Position;
+            cam.transform.rotation = orbit.Rotation;
+            cam.nearClipPlane = 0.01f;
+            cam.farClipPlane = 100f;
+            var lights = utility.lights;
+            if (lights.Length > 0 && lights[0] != null)
+                lights[0].transform.rotation = Quaternion.Euler(orbit.Pitch + 20f, orbit.Yaw - 25f, 0f);
         }
 
         void DrawFramed(Mesh mesh, PreviewFraming frame)

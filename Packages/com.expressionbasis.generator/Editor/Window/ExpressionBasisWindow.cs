@@ -29,6 +29,8 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] bool addToScene = true;
         [SerializeField] bool assignToTarget = true;
         [SerializeField] string outputFolder = "Assets/ExpressionBasis";
+        /// <summary>Which SkinnedMeshRenderer below a character's root is the face (when there are several).</summary>
+        [SerializeField] int targetRendererIndex;
 
         readonly List<string> _errors = new List<string>();
         /// <summary>The last Generate's warnings (the job's: loose or mistaken markers, …).</summary>
@@ -68,6 +70,9 @@ namespace ExpressionBasis.Unity.EditorTools
             sourceNeutral = EditorGUILayout.ObjectField("Source neutral (OBJ)", sourceNeutral, typeof(Object), false);
             DrawShapeList();
             targetNeutral = EditorGUILayout.ObjectField("Target neutral", targetNeutral, typeof(Object), true);
+            var below = TargetResolver.RenderersBelow(targetNeutral);
+            if (below.Length > 1 && ReferenceEquals(TargetResolver.Pick(targetNeutral, 0), below[0]))
+                targetRendererIndex = EditorGUILayout.Popup("Face renderer", targetRendererIndex, below.Select(r => r.name).ToArray());
             EditorGUILayout.BeginHorizontal();
             markers = (CorrespondenceMarkers)EditorGUILayout.ObjectField("Correspondence markers", markers, typeof(CorrespondenceMarkers), false);
             bool exportMap = false;
@@ -87,7 +92,8 @@ namespace ExpressionBasis.Unity.EditorTools
             align = EditorGUILayout.Toggle("Align source to target", align);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
-            bool skinned = TargetResolver.SkinnedRendererOf(targetNeutral) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(targetNeutral));
+            // "Assign" only for a renderer in a scene: changes to an imported model are not kept.
+            bool skinned = TargetResolver.AssignableRendererOf(Target) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(Target));
             if (skinned)
                 assignToTarget = EditorGUILayout.Toggle("Assign to the target's SkinnedMeshRenderer", assignToTarget);
             EditorGUI.BeginDisabledGroup(skinned && assignToTarget);
@@ -147,18 +153,22 @@ namespace ExpressionBasis.Unity.EditorTools
             e.Use();
         }
 
+        /// <summary>The target Generate uses: the field's object, or the face's renderer below a character's root.</summary>
+        Object Target => TargetResolver.Pick(targetNeutral, targetRendererIndex);
+
         GenerateSettings Settings()
         {
             string sourcePath = sourceNeutral != null ? AssetDatabase.GetAssetPath(sourceNeutral) : null;
-            string targetPath = targetNeutral != null ? AssetDatabase.GetAssetPath(targetNeutral) : null;
-            var targetMesh = ShapeList.IsObj(targetPath) ? null : TargetResolver.MeshOf(targetNeutral);
+            var target = Target;
+            string targetPath = target != null ? AssetDatabase.GetAssetPath(target) : null;
+            var targetMesh = ShapeList.IsObj(targetPath) ? null : TargetResolver.MeshOf(target);
             var s = new GenerateSettings
             {
                 SourceNeutralPath = sourcePath,
                 Shapes = shapes,
                 TargetObjPath = ShapeList.IsObj(targetPath) ? targetPath : null,
                 TargetIsMesh = targetMesh != null,
-                TargetName = targetNeutral != null ? targetNeutral.name : null,
+                TargetName = target != null ? target.name : null,
                 HasMarkers = markers != null,
                 OutputFolder = outputFolder,
                 Pin = pin,
@@ -168,7 +178,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
                 AddToScene = addToScene,
-                TargetIsSkinned = targetMesh != null && TargetResolver.SkinnedRendererOf(targetNeutral) != null,
+                TargetIsSkinned = targetMesh != null && TargetResolver.AssignableRendererOf(target) != null,
+                InPlayMode = EditorApplication.isPlayingOrWillChangePlaymode,
                 TargetShapeNames = ShapeNamesOf(targetMesh),
                 SourceVertexCount = _counts.Count(sourcePath),
                 TargetVertexCount = targetMesh != null ? _counts.Count(targetMesh) : _counts.Count(s_TargetOrNull(targetPath)),
@@ -209,6 +220,9 @@ namespace ExpressionBasis.Unity.EditorTools
                 // A copy: the asset may change (or Undo) while the worker thread runs.
                 Markers = markers != null ? markers.ToMarkerSet() : null,
                 MarkersName = markers != null ? MarkersName(markers) : null,
+                MarkersMadeFor = markers != null ? markers.MadeFor : null,
+                // Made through the AssetDatabase on this thread before the worker writes OBJs into it.
+                OutputFolder = plan != null ? s.OutputFolder : null,
                 AcceptMarkers = s.AcceptMarkers,
                 Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
@@ -227,9 +241,11 @@ namespace ExpressionBasis.Unity.EditorTools
             if (replace != null && !EditorUtility.DisplayDialog("Replace existing assets?", replace, "Replace", "Cancel"))
                 return;
             // The Unity objects the results go to, held for the main thread after the solve.
-            _targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(targetNeutral) : null;
-            _targetRenderer = s.AssignToTarget ? TargetResolver.SkinnedRendererOf(targetNeutral) : null;
-            _targetMaterials = _targetMesh != null ? TargetResolver.MaterialsOf(targetNeutral) : null;
+            var target = Target;
+            _targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(target) : null;
+            // Assigned to, or (assign off) the rig whose bones skin the new object.
+            _targetRenderer = _targetMesh != null ? TargetResolver.SkinnedRendererOf(target) : null;
+            _targetMaterials = _targetMesh != null ? TargetResolver.MaterialsOf(target) : null;
             var request = Request(s, names, plan, _targetMesh);
             _running = s;
             _plan = plan;
@@ -289,7 +305,7 @@ namespace ExpressionBasis.Unity.EditorTools
             if (string.IsNullOrEmpty(path)) return;
             try
             {
-                var targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(targetNeutral) : null;
+                var targetMesh = s.TargetObjPath == null ? TargetResolver.MeshOf(Target) : null;
                 TransferRunner.ExportMap(Request(s, new List<string>(), null, targetMesh), path);
                 _info = $"Correspondence map exported to {path} (use it with expression-basis generate --map).";
             }

@@ -40,6 +40,9 @@ namespace ExpressionBasis.Unity.EditorTools
         /// those named like an expression are replaced, after a confirmation).</summary>
         public List<string> TargetShapeNames = new List<string>();
 
+        /// <summary>The editor is in (or entering) Play Mode (EditorApplication.isPlayingOrWillChangePlaymode).</summary>
+        public bool InPlayMode;
+
         /// <summary>Vertex counts, when the meshes could be read (−1 unknown).</summary>
         public int SourceVertexCount = -1;
         public int TargetVertexCount = -1;
@@ -51,6 +54,8 @@ namespace ExpressionBasis.Unity.EditorTools
         public static List<string> Problems(GenerateSettings s)
         {
             var p = new List<string>();
+            if (s.InPlayMode)
+                p.Add("Generate is not available in Play Mode: scene objects there are play-mode copies and their meshes may not be readable. Exit Play Mode first.");
             if (string.IsNullOrEmpty(s.SourceNeutralPath)) p.Add("Choose the source neutral (an OBJ asset).");
             else if (!ShapeList.IsObj(s.SourceNeutralPath)) p.Add($"The source neutral must be an OBJ asset: {s.SourceNeutralPath} is not.");
             if (s.Shapes.Count == 0) p.Add("Add at least one source expression (drag OBJ assets onto the list).");

@@ -35,6 +35,34 @@ namespace ExpressionBasis.Unity.EditorTools
             }
         }
 
+        /// <summary>The renderer Generate may assign its result to: the target's SkinnedMeshRenderer
+        /// when it is a scene object. A renderer inside a model or prefab asset (a child of an FBX
+        /// in the Project window) is persistent (EditorUtility.IsPersistent): changes to an
+        /// imported model are not kept, so "assign" is not offered for it.</summary>
+        public static SkinnedMeshRenderer AssignableRendererOf(Object target)
+        {
+            var r = SkinnedRendererOf(target);
+            return r != null && !UnityEditor.EditorUtility.IsPersistent(r) ? r : null;
+        }
+
+        /// <summary>The SkinnedMeshRenderers on and below a GameObject <paramref name="target"/>
+        /// (a character's root; the face's renderer usually sits on a child), in hierarchy order;
+        /// empty for anything else.</summary>
+        public static SkinnedMeshRenderer[] RenderersBelow(Object target) =>
+            target is GameObject g ? g.GetComponentsInChildren<SkinnedMeshRenderer>(true) : new SkinnedMeshRenderer[0];
+
+        /// <summary>The object Generate uses for <paramref name="target"/>: a GameObject with no
+        /// mesh of its own stands for the renderer below it, the <paramref name="index"/>-th of
+        /// <see cref="RenderersBelow"/> when there are several (the window lets the user pick);
+        /// anything else is itself.</summary>
+        public static Object Pick(Object target, int index)
+        {
+            if (!(target is GameObject g) || g.GetComponent<SkinnedMeshRenderer>() != null || g.GetComponent<MeshFilter>() != null) return target;
+            var below = RenderersBelow(g);
+            if (below.Length == 0) return target;
+            return below[index >= 0 && index < below.Length ? index : 0];
+        }
+
         /// <summary>The materials of the renderer behind <paramref name="target"/>, or null.</summary>
         public static Material[] MaterialsOf(Object target)
         {

@@ -31,8 +31,16 @@ namespace ExpressionBasis.Unity.EditorTools
             _holdsReloads = true;
         }
 
-        public static WindowRun Start(TransferRequest request) =>
-            Start(() => TransferRunner.Start(request), EditorApplication.LockReloadAssemblies, EditorApplication.UnlockReloadAssemblies);
+        /// <summary>Starts <paramref name="request"/>: first, here on the main thread, its output
+        /// folder is made through the AssetDatabase (<see cref="OutputWriter.EnsureFolder"/>), so
+        /// that the worker's OBJ files go into a folder Unity has imported (were the worker to make
+        /// it with Directory.CreateDirectory, AssetDatabase.IsValidFolder would say false and
+        /// CreateFolder would make "… 1" beside it).</summary>
+        public static WindowRun Start(TransferRequest request)
+        {
+            if (!string.IsNullOrEmpty(request.OutputFolder)) OutputWriter.EnsureFolder(request.OutputFolder);
+            return Start(() => TransferRunner.Start(request), EditorApplication.LockReloadAssemblies, EditorApplication.UnlockReloadAssemblies);
+        }
 
         /// <summary>Locks reloads, then starts; when <paramref name="start"/> throws, unlocks and
         /// lets the exception pass.</summary>

@@ -114,6 +114,11 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
             var markers = ScriptableObject.CreateInstance<CorrespondenceMarkers>();
             var a = new Mesh();
             var b = new Mesh();
+            // Mesh assets: an asset can only refer to assets (see UnityBehaviourTests).
+            string folder = "Assets/Edits" + System.Guid.NewGuid().ToString("N");
+            UnityEditor.AssetDatabase.CreateFolder("Assets", folder.Substring("Assets/".Length));
+            UnityEditor.AssetDatabase.CreateAsset(a, folder + "/a.asset");
+            UnityEditor.AssetDatabase.CreateAsset(b, folder + "/b.asset");
             int recorded = 0;
             Assert.That(MarkerEdits.SetMeshes(markers, null, null, _ => recorded++), Is.False);
             Assert.That(recorded, Is.EqualTo(0), "a repaint with nothing changed records nothing");
@@ -124,6 +129,17 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
             Assert.That(MarkerEdits.SetMeshes(markers, a, b, _ => recorded++), Is.False);
             Assert.That(MarkerEdits.SetMeshes(markers, a, a, _ => recorded++), Is.True);
             Assert.That(recorded, Is.EqualTo(2));
+
+            // A scene object showing b: stored as b, and the next repaint with it changes nothing.
+            var shown = new GameObject("b in the scene");
+            shown.AddComponent<MeshFilter>().sharedMesh = b;
+            Assert.That(MarkerEdits.SetMeshes(markers, a, shown, _ => recorded++), Is.True);
+            Assert.That(markers.TargetMesh, Is.SameAs(b));
+            Assert.That(MarkerEdits.SetMeshes(markers, a, shown, _ => recorded++), Is.False, "no Undo step per repaint");
+            var procedural = new GameObject("procedural");
+            procedural.AddComponent<MeshFilter>().sharedMesh = new Mesh();
+            Assert.Throws<System.ArgumentException>(() => MarkerEdits.SetMeshes(markers, a, procedural, _ => recorded++));
+            Assert.That(recorded, Is.EqualTo(3), "a refused object records nothing");
         }
 
         [Test]
