@@ -199,8 +199,12 @@ namespace UnityEditor
     /// <summary>Editor/Mono/Prefabs/PrefabUtility.cs (both branches). As the Scripting Reference
     /// describes them: SaveAsPrefabAsset makes a Prefab Asset from the object "without modifying
     /// the input objects"; SaveAsPrefabAssetAndConnect also makes "the given GameObject into an
-    /// instance of the new Prefab". The surface's asset is a bare GameObject named after the file
-    /// (no copy of the components); what it records is whether the scene object is connected.</summary>
+    /// instance of the new Prefab". The surface's asset is a copy of the hierarchy (every
+    /// GameObject and component), named after the file; references inside it point at its own
+    /// copies and references to scene objects outside it are lost (null), since an asset cannot
+    /// keep them (Manual, "Prefabs": a Prefab Asset cannot reference objects in a scene); it also
+    /// records whether the scene object is connected. Saving over an existing prefab replaces
+    /// it here (Unity updates it in place, keeping its GUID).</summary>
     public static class PrefabUtility
     {
         static readonly HashSet<GameObject> Connected = new HashSet<GameObject>();
@@ -209,7 +213,9 @@ namespace UnityEditor
         {
             if (instanceRoot == null) throw new ArgumentNullException(nameof(instanceRoot));
             if (!assetPath.EndsWith(".prefab", StringComparison.Ordinal)) throw new ArgumentException("Given path must end with .prefab", nameof(assetPath));
-            var root = new GameObject(System.IO.Path.GetFileNameWithoutExtension(assetPath));
+            UnityEditorBridge.IsAsset = AssetDatabase.IsPersistent;
+            var root = GameObject.CopyForAsset(instanceRoot);
+            root.name = System.IO.Path.GetFileNameWithoutExtension(assetPath);
             AssetDatabase.CreateAsset(root, assetPath);
             return root;
         }

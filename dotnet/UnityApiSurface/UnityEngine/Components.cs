@@ -47,6 +47,49 @@ namespace UnityEngine
 
         public T[] GetComponentsInChildren<T>() => GetComponentsInChildren<T>(false);
 
+        // Object.Instantiate of a GameObject (Scripting Reference, Object.Instantiate: "clones the
+        // object original and returns the clone ... all child objects and components will also be
+        // cloned"; references to objects inside the cloned hierarchy are remapped to their
+        // clones, references outside it are kept). Behaviours get Awake and OnEnable.
+        internal override Object CloneForInstantiate()
+        {
+            var map = new Dictionary<Object, Object>();
+            var copy = CopyHierarchy(this, null, map);
+            foreach (var o in map.Values) if (o is Component c) c.RemapReferences(map, keepOutside: true);
+            foreach (var o in map.Values) if (o is Behaviour) { MessageInvoker.Send(o, "Awake"); MessageInvoker.Send(o, "OnEnable"); }
+            return copy;
+        }
+
+        /// <summary>A copy of <paramref name="root"/>'s hierarchy for a prefab asset: references to
+        /// objects outside it become null, as an asset cannot keep scene references (PrefabUtility).</summary>
+        internal static GameObject CopyForAsset(GameObject root)
+        {
+            var map = new Dictionary<Object, Object>();
+            var copy = CopyHierarchy(root, null, map);
+            foreach (var o in map.Values) if (o is Component c) c.RemapReferences(map, keepOutside: false);
+            return copy;
+        }
+
+        static GameObject CopyHierarchy(GameObject g, Transform parent, Dictionary<Object, Object> map)
+        {
+            var copy = new GameObject(g.name);
+            map[g] = copy;
+            map[g.transform] = copy.transform;
+            copy.transform.position = g.transform.position;
+            copy.transform.rotation = g.transform.rotation;
+            copy.transform.SetParent(parent);
+            foreach (var c in g._components)
+            {
+                if (c is Transform) continue;
+                var cc = c.CopyComponent();
+                cc.owner = copy;
+                copy._components.Add(cc);
+                map[c] = cc;
+            }
+            for (int i = 0; i < g.transform.childCount; i++) CopyHierarchy(g.transform.GetChild(i).gameObject, copy.transform, map);
+            return copy;
+        }
+
         static void Collect<T>(Transform t, List<T> found)
         {
             foreach (var c in t.gameObject._components) if (c is T x) found.Add(x);
@@ -62,6 +105,66 @@ namespace UnityEngine
         public T GetComponent<T>() => owner == null ? default : owner.GetComponent<T>();
         public T[] GetComponentsInChildren<T>(bool includeInactive) => owner.GetComponentsInChildren<T>(includeInactive);
         public T[] GetComponentsInChildren<T>() => owner.GetComponentsInChildren<T>(false);
+
+        /// <summary>A copy of this component's serialized state, as Unity copies it: lists and
+        /// arrays and the plain serializable objects in them are copied; references to Unity
+        /// objects are kept (then remapped by <see cref="RemapReferences"/>).</summary>
+        internal virtual Component CopyComponent()
+        {
+            var c = (Component)MemberwiseClone();
+            for (var t = GetType(); t != null && t != typeof(Component); t = t.BaseType)
+                foreach (var f in t.GetFields(System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.Public |
+                                              System.Reflection.BindingFlags.NonPublic | System.Reflection.BindingFlags.DeclaredOnly))
+                    f.SetValue(c, DeepCopy(f.GetValue(this)));
+            return c;
+        }
+
+        static object DeepCopy(object v)
+        {
+            if (v == null || v is Object || v is string || v.GetType().IsPrimitive || v.GetType().IsEnum) return v;
+            if (v is Array a)
+            {
+                var r = Array.CreateInstance(a.GetType().GetElementType(), a.Length);
+                for (int i = 0; i < a.Length; i++) r.SetValue(DeepCopy(a.GetValue(i)), i);
+                return r;
+            }
+            if (v is System.Collections.IList list && v.GetType().IsGenericType)
+            {
+                var r = (System.Collections.IList)Activator.CreateInstance(v.GetType());
+                foreach (var e in list) r.Add(DeepCopy(e));
+                return r;
+            }
+            if (v is System.Collections.IDictionary d)
+            {
+                var r = (System.Collections.IDictionary)Activator.CreateInstance(v.GetType());
+                foreach (System.Collections.DictionaryEntry e in d) r.Add(e.Key, DeepCopy(e.Value));
+                return r;
+            }
+            if (v.GetType().IsClass && v.GetType().IsDefined(typeof(SerializableAttribute), false))
+            {
+                var m = typeof(object).GetMethod("MemberwiseClone", System.Reflection.BindingFlags.Instance | System.Reflection.BindingFlags.NonPublic);
+                return m.Invoke(v, null);
+            }
+            return v;
+        }
+
+        /// <summary>Points references to objects of the copied hierarchy at their copies; others
+        /// are kept (<paramref name="keepOutside"/>) or cleared (a prefab asset).</summary>
+        internal virtual void RemapReferences(Dictionary<Object, Object> map, bool keepOutside) { }
+
+        internal static T Remap<T>(T o, Dictionary<Object, Object> map, bool keepOutside) where T : Object
+        {
+            if (o == null) return null;
+            if (map.TryGetValue(o, out var c)) return (T)c;
+            return keepOutside || UnityEditorBridge.IsAsset(o) ? o : null;
+        }
+    }
+
+    /// <summary>Lets the engine side ask the editor side whether an object is an asset (which a
+    /// prefab asset may reference), without UnityEngine depending on UnityEditor.</summary>
+    internal static class UnityEditorBridge
+    {
+        public static Func<Object, bool> IsAsset = _ => false;
     }
 
     public class Transform : Component
@@ -137,6 +240,13 @@ namespace UnityEngine
         /// <summary>GraphicsRenderers.bindings.cs: <c>extern public Transform rootBone { get; set; }</c>; null on a new renderer.</summary>
         public Transform rootBone { get; set; }
 
+        internal override void RemapReferences(Dictionary<Object, Object> map, bool keepOutside)
+        {
+            for (int i = 0; i < _bones.Length; i++) _bones[i] = Remap(_bones[i], map, keepOutside);
+            rootBone = Remap(rootBone, map, keepOutside);
+            sharedMesh = Remap(sharedMesh, map, keepOutside);
+        }
+
         public Mesh sharedMesh { get; set; }
 
         public float GetBlendShapeWeight(int index) => _weights.TryGetValue(index, out var w) ? w : 0f;
@@ -153,6 +263,9 @@ namespace UnityEngine
     public sealed class MeshFilter : Component
     {
         public Mesh sharedMesh { get; set; }
+
+        internal override void RemapReferences(Dictionary<Object, Object> map, bool keepOutside) =>
+            sharedMesh = Remap(sharedMesh, map, keepOutside);
     }
 
     public class MeshRenderer : Renderer { }

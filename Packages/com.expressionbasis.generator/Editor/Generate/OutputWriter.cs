@@ -68,7 +68,12 @@ namespace ExpressionBasis.Unity.EditorTools
                 shown = AssignToRenderer(targetRenderer, asset).gameObject;
             else if (s.CreatePrefab || s.AddToScene)
             {
-                var go = CreateCharacter(asset, s.TargetName, targetMaterials, rig);
+                // A prefab asset cannot keep references to the scene's skeleton (they would be
+                // lost, and the prefab skinned wrongly): with a prefab, the object is a copy of the
+                // target's whole character, skeleton included.
+                var go = rig != null && s.CreatePrefab
+                    ? CopyCharacter(rig, asset, s.TargetName, targetMaterials)
+                    : CreateCharacter(asset, s.TargetName, targetMaterials, rig);
                 if (s.CreatePrefab && s.AddToScene)
                     // The scene object becomes an instance of the prefab (SaveAsPrefabAsset would
                     // leave it a plain copy that later edits of the prefab never reach).
@@ -181,6 +186,35 @@ namespace ExpressionBasis.Unity.EditorTools
             smr.sharedMaterials = MaterialSlots.For(mesh.subMeshCount, materials, DefaultMaterial());
             go.AddComponent<ExpressionBasisPlayer>().Refresh();
             return go;
+        }
+
+        /// <summary>A copy of the character <paramref name="rig"/> belongs to (its root, with every
+        /// child: Object.Instantiate remaps the bones to the copy's), whose copy of
+        /// <paramref name="rig"/> shows <paramref name="mesh"/> with one material per submesh and
+        /// has an <see cref="ExpressionBasisPlayer"/>. Returns the copy's root.</summary>
+        public static GameObject CopyCharacter(SkinnedMeshRenderer rig, Mesh mesh, string name, Material[] materials = null)
+        {
+            var root = rig.transform.root;
+            // The renderer's place below the root, child index by child index.
+            var path = new List<int>();
+            for (var t = rig.transform; t != root; t = t.parent)
+            {
+                var p = t.parent;
+                int i = 0;
+                while (p.GetChild(i) != t) i++;
+                path.Insert(0, i);
+            }
+            var copy = Object.Instantiate(root.gameObject);
+            copy.name = (string.IsNullOrEmpty(name) ? "Target" : name) + " (Expression Basis)";
+            var face = copy.transform;
+            foreach (int i in path) face = face.GetChild(i);
+            var smr = face.GetComponent<SkinnedMeshRenderer>();
+            smr.sharedMesh = mesh;
+            smr.sharedMaterials = MaterialSlots.For(mesh.subMeshCount, materials, DefaultMaterial());
+            var player = smr.GetComponent<ExpressionBasisPlayer>();
+            if (player == null) player = smr.gameObject.AddComponent<ExpressionBasisPlayer>();
+            player.Refresh();
+            return copy;
         }
 
         /// <summary>The active render pipeline's default material (GraphicsSettings.currentRenderPipeline).</summary>

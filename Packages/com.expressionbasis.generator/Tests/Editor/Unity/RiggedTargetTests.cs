@@ -117,6 +117,32 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
         }
 
         [Test]
+        public void PrefabOfARiggedTargetCarriesItsOwnSkeleton()
+        {
+            // A prefab asset cannot keep references to the scene's skeleton: it gets a copy of the
+            // target's character, whose face renderer has the new mesh and the copy's bones.
+            var target = SceneRig(RiggedMesh());
+            var s = Settings(assign: false);
+            s.CreatePrefab = true;
+            var plan = OutputPlan.For(s, new[] { "smile" });
+            var shown = OutputWriter.Save(Result(target.sharedMesh), s, plan, out var asset, target, target.sharedMaterials);
+            var prefab = AssetDatabase.LoadAssetAtPath<GameObject>(plan.PrefabPath);
+            var face = prefab.GetComponentsInChildren<SkinnedMeshRenderer>().Single();
+            Assert.That(face.sharedMesh, Is.SameAs(asset));
+            Assert.That(face.bones, Has.Length.EqualTo(asset.bindposes.Length));
+            Assert.That(face.bones, Has.All.Not.Null, "every bone is inside the prefab");
+            Assert.That(face.bones.Select(b => b.root.gameObject), Is.All.SameAs(prefab));
+            Assert.That(face.rootBone, Is.Not.Null);
+            Assert.That(face.GetComponent<ExpressionBasisPlayer>(), Is.Not.Null);
+
+            var sceneFace = shown.GetComponentsInChildren<SkinnedMeshRenderer>().Single();
+            Assert.That(sceneFace.sharedMesh, Is.SameAs(asset));
+            Assert.That(sceneFace.bones.Select(b => b.root), Is.All.SameAs(shown.transform), "the scene object has its own skeleton too");
+            Assert.That(PrefabUtility.IsPartOfPrefabInstance(shown), Is.True);
+            Assert.That(target.sharedMesh, Is.Not.SameAs(asset), "the target is not changed");
+        }
+
+        [Test]
         public void MeshTargetWithoutARigIsSavedUnskinned()
         {
             // An FBX's Mesh asset as the target: bind poses and weights, but no renderer and no bones.
