@@ -47,6 +47,10 @@ namespace ExpressionBasis.Meshes
         /// <summary>The material (index into <see cref="Materials"/>) of each face, −1 for none.</summary>
         public int[] FaceMaterial { get; internal set; }
         public string[] Materials { get; internal set; }
+        /// <summary>The group (index into <see cref="Groups"/>: the last <c>g</c> or <c>o</c>
+        /// statement before the face, as written) of each face, −1 for none.</summary>
+        public int[] FaceGroup { get; internal set; }
+        public string[] Groups { get; internal set; }
 
         /// <summary>Fan triangulation of the faces, three position indices per triangle.</summary>
         public int[] Triangles { get; internal set; }

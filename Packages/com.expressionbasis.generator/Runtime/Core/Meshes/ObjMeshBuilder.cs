@@ -17,6 +17,10 @@ namespace ExpressionBasis.Meshes
         readonly List<string> _materials = new List<string>();
         readonly Dictionary<string, int> _materialIndex = new Dictionary<string, int>();
         int _currentMaterial = -1;
+        readonly List<int> _faceGroup = new List<int>();
+        readonly List<string> _groups = new List<string>();
+        readonly Dictionary<string, int> _groupIndex = new Dictionary<string, int>();
+        int _currentGroup = -1;
 
         public ObjMeshBuilder(string name) { _name = name; }
 
@@ -39,6 +43,18 @@ namespace ExpressionBasis.Meshes
             _currentMaterial = i;
         }
 
+        public void UseGroup(string name)
+        {
+            if (name.Length == 0) { _currentGroup = -1; return; }
+            if (!_groupIndex.TryGetValue(name, out int i))
+            {
+                i = _groups.Count;
+                _groups.Add(name);
+                _groupIndex.Add(name, i);
+            }
+            _currentGroup = i;
+        }
+
         public void AddFace(IReadOnlyList<int> positions, IReadOnlyList<int> texCoords, IReadOnlyList<int> normals, int line)
         {
             for (int k = 0; k < positions.Count; k++)
@@ -50,6 +66,7 @@ namespace ExpressionBasis.Meshes
             _faceStart.Add(_cornerP.Count);
             _faceLine.Add(line);
             _faceMaterial.Add(_currentMaterial);
+            _faceGroup.Add(_currentGroup);
         }
 
         public void AddCorner(int p, int t, int n) { _cornerP.Add(p); _cornerT.Add(t); _cornerN.Add(n); }
@@ -59,6 +76,7 @@ namespace ExpressionBasis.Meshes
             _faceStart.Add(_cornerP.Count);
             _faceLine.Add(line);
             _faceMaterial.Add(_currentMaterial);
+            _faceGroup.Add(_currentGroup);
         }
 
         public ObjMesh Build(IReadOnlyList<ObjLine> layout)
@@ -94,6 +112,8 @@ namespace ExpressionBasis.Meshes
                 FaceLine = _faceLine.ToArray(),
                 FaceMaterial = _faceMaterial.ToArray(),
                 Materials = _materials.ToArray(),
+                FaceGroup = _faceGroup.ToArray(),
+                Groups = _groups.ToArray(),
                 Triangles = triangles,
                 TriangleFace = triangleFace,
                 Layout = layout,

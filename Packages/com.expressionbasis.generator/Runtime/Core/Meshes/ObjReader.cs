@@ -195,6 +195,7 @@ namespace ExpressionBasis.Meshes
             else
             {
                 if (keyword.SequenceEqual("usemtl".AsSpan())) b.UseMaterial(rest.Trim().ToString());
+                else if (keyword.SequenceEqual("g".AsSpan()) || keyword.SequenceEqual("o".AsSpan())) b.UseGroup(rest.Trim().ToString());
                 layout?.Add(new ObjLine(ObjLineKind.Verbatim, -1, logical ?? line.ToString()));
             }
         }
