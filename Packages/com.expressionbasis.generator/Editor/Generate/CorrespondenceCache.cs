@@ -19,7 +19,9 @@ namespace ExpressionBasis.Unity.EditorTools
     /// <para>The file name is a SHA-256 over everything the correspondence depends on: both
     /// meshes' fingerprints (<see cref="MeshFingerprint"/>) and their triangles and positions (the
     /// fingerprint covers the topology only, and a moved vertex changes the fit), the marker pairs
-    /// (<see cref="MarkerSet.ToJson"/>) and every <see cref="CorrespondenceOptions"/> value. A hit
+    /// (<see cref="MarkerSet.ToJson"/>) and every <see cref="CorrespondenceOptions"/> value that
+    /// shapes the map (not <see cref="CorrespondenceOptions.RequireAllPieces"/>: a run it does not
+    /// refuse gets the same map without it). A hit
     /// is loaded with <see cref="MapFile.Read"/> (which checks the fingerprints again); a file that
     /// cannot be read or does not fit is deleted and the map recomputed, never an error.
     /// Files are written whole (<see cref="AtomicFile"/>); a cache that cannot be written is
@@ -32,7 +34,7 @@ namespace ExpressionBasis.Unity.EditorTools
 
         /// <summary>Part of every key: raise it when the correspondence's algorithm changes, so that
         /// maps made by an older package are not reused.</summary>
-        const string KeyVersion = "expression-basis-map-cache 1";
+        const string KeyVersion = "expression-basis-map-cache 2"; // 2: unmarked pieces left out, coverage rings
 
         public string Folder { get; }
 
@@ -73,6 +75,7 @@ namespace ExpressionBasis.Unity.EditorTools
                         .Select(d => d.ToString("R", CultureInfo.InvariantCulture))));
                     w.Write(options.ClosestPointWeights?.Length ?? -1);
                     w.Write(options.Align);
+                    w.Write(options.CoverageRings);
                 }
                 stream.Position = 0;
                 var hash = sha.ComputeHash(stream);

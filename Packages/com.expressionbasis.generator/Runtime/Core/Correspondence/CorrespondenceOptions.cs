@@ -14,6 +14,16 @@ namespace ExpressionBasis.Correspondence
         /// <summary>Start from the similarity alignment of the markers (off: the meshes are
         /// already in one frame and unit).</summary>
         public bool Align { get; set; } = true;
+        /// <summary>Refuse a source piece (connected component) that no marker touches (the earlier rule,
+        /// <c>--require-all-pieces</c>). Off: such pieces are left out of
+        /// the fit and of M, so a whole head can drive a face from the face's markers alone.</summary>
+        public bool RequireAllPieces { get; set; }
+        /// <summary>Target triangles that the fit does not reach take their neighbours' partners
+        /// for at most this many rings (edge-adjacent steps), with weights falling as
+        /// 1 − r / (rings + 1); beyond, the transfer keeps them near the neutral. An uncovered region
+        /// that lies within this many rings of the covered surface everywhere (a hole, a thin strip)
+        /// is filled at full weight instead.</summary>
+        public int CoverageRings { get; set; } = 3;
     }
 
     /// <summary>The figures of one round, for progress and the report.</summary>
@@ -24,7 +34,8 @@ namespace ExpressionBasis.Correspondence
         public double Identity { get; set; }
         public double ClosestPoint { get; set; }
         public double Energy => Smoothness + Identity + ClosestPoint;
-        /// <summary>Distance of the deformed source's vertices to the target surface, ÷ the target diagonal.</summary>
+        /// <summary>Distance of the deformed source's fitted vertices (those of the pieces with
+        /// markers) to the target surface, ÷ the target diagonal.</summary>
         public double MeanDistance { get; set; }
         public double MaxDistance { get; set; }
         public int ClosestPointCount { get; set; }

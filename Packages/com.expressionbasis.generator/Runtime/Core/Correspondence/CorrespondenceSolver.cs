@@ -17,7 +17,10 @@ namespace ExpressionBasis.Correspondence
     /// w_S E_S + w_I E_I + w_C E_C over the source vertices and each triangle's fourth vertex,
     /// markers held at their target positions. E_S = Σ ‖T_i − T_j‖² over edge-adjacent triangles,
     /// E_I = Σ ‖T_i − I‖², E_C = Σ ‖v_i − c_i‖² with c_i the closest compatible point on the target
-    /// surface. A first round without E_C, then rounds with w_C rising.
+    /// surface. A first round without E_C, then rounds with w_C rising. Only the triangles in
+    /// <c>use</c> are fitted (the pieces that have markers); the other vertices stay where the
+    /// alignment puts them. A closest point that another part of the source is much nearer to is
+    /// not used (<see cref="MutualClosest"/>).
     /// </summary>
     public static class CorrespondenceSolver
     {
@@ -30,7 +33,8 @@ namespace ExpressionBasis.Correspondence
 
         public static Result Deform(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
                                     MarkerSet markers, CorrespondenceOptions options = null,
-                                    Action<CorrespondenceRound> progress = null, CancellationToken cancel = default)
+                                    Action<CorrespondenceRound> progress = null, CancellationToken cancel = default,
+                                    bool[] use = null)
         {
             options ??= new CorrespondenceOptions();
             var result = new Result();
@@ -47,27 +51,29 @@ namespace ExpressionBasis.Correspondence
             // Unknowns: vertices (those in a usable triangle) then one fourth vertex per usable triangle.
             int n = source.Length, m = sourceTriangles.Length / 3;
             var frames = new SourceFrames(aligned, sourceTriangles, align.Scale * sourceDiagonal);
+            var valid = new bool[m];
+            for (int t = 0; t < m; t++) valid[t] = frames.Valid[t] && (use == null || use[t]);
             var inTriangle = new bool[n];
             for (int t = 0; t < m; t++)
-                if (frames.Valid[t]) for (int k = 0; k < 3; k++) inTriangle[sourceTriangles[3 * t + k]] = true;
+                if (valid[t]) for (int k = 0; k < 3; k++) inTriangle[sourceTriangles[3 * t + k]] = true;
             var fourth = new int[m];
             int unknowns = n;
-            for (int t = 0; t < m; t++) fourth[t] = frames.Valid[t] ? unknowns++ : -1;
+            for (int t = 0; t < m; t++) fourth[t] = valid[t] ? unknowns++ : -1;
             var fixedValue = new Vec3[unknowns];
             var isFixed = new bool[unknowns];
             for (int v = 0; v < n; v++)
-                if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched: left where aligned
+                if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched or left out: where aligned
             foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; }
             var column = new int[unknowns];
             int size = 0;
             for (int u = 0; u < unknowns; u++) column[u] = isFixed[u] ? -1 : size++;
 
             // The constant part: smoothness and identity, and the ordering, once for every round.
-            var neighbours = MeshAdjacency.EdgeNeighbours(sourceTriangles, frames.Valid);
+            var neighbours = MeshAdjacency.EdgeNeighbours(sourceTriangles, valid);
             var coefficients = new Vec3[4 * m];
             for (int t = 0; t < m; t++)
-                if (frames.Valid[t]) Array.Copy(frames.OperatorRows(t), 0, coefficients, 4 * t, 4);
-            var asm = ConstantTerms(sourceTriangles, frames.Valid, fourth, coefficients, neighbours, column, size, fixedValue, options);
+                if (valid[t]) Array.Copy(frames.OperatorRows(t), 0, coefficients, 4 * t, 4);
+            var asm = ConstantTerms(sourceTriangles, valid, fourth, coefficients, neighbours, column, size, fixedValue, options);
             var a0 = asm.Matrix();
             var diagonal = LeastSquaresAssembler.DiagonalPositions(a0);
             var ordering = AMD.Generate(a0, ColumnOrdering.MinimumDegreeAtPlusA);
@@ -96,11 +102,15 @@ namespace ExpressionBasis.Correspondence
                 if (wc > 0)
                 {
                     var normals = MeshAdjacency.VertexNormals(deformed, sourceTriangles);
+                    var sourceTree = new TriangleTree(deformed, sourceTriangles, valid);
+                    double tolerance = MutualClosest.Tolerance * edge;
                     for (int v = 0; v < n; v++)
                     {
                         if (column[v] < 0) continue;
                         var hit = targetTree.Closest(deformed[v], normals[v], maxDistance, pieces.TargetTrianglePiece, pieces.TargetsForSourceVertex(v));
                         if (!hit.Found) continue;
+                        if (MutualClosest.AnotherPartIsNearer(sourceTree, hit.Point, targetTree.Normal(hit.Triangle), hit.Distance, tolerance,
+                                                              pieces.SourceTrianglePiece, pieces.SourcePiecesOfTarget[pieces.TargetTrianglePiece[hit.Triangle]])) continue;
                         closest[v] = hit.Point;
                         hasClosest[v] = true;
                         count++;
@@ -130,7 +140,7 @@ namespace ExpressionBasis.Correspondence
                 }
                 for (int v = 0; v < n; v++) deformed[v] = x[v];
 
-                var round = Measure(x, n, m, sourceTriangles, fourth, coefficients, neighbours, options, wc, w, closest, hasClosest, targetTree, targetDiagonal);
+                var round = Measure(x, n, m, sourceTriangles, fourth, coefficients, neighbours, options, wc, w, closest, hasClosest, targetTree, targetDiagonal, inTriangle);
                 round.ClosestPointCount = count;
                 round.Seconds = clock.Elapsed.TotalSeconds;
                 result.Rounds.Add(round);
@@ -184,7 +194,7 @@ namespace ExpressionBasis.Correspondence
             return asm;
         }
 
-        static double MeanEdgeLength(Vec3[] p, int[] tri)
+        internal static double MeanEdgeLength(Vec3[] p, int[] tri)
         {
             double sum = 0;
             int count = 0;
@@ -199,7 +209,7 @@ namespace ExpressionBasis.Correspondence
 
         static CorrespondenceRound Measure(Vec3[] x, int n, int m, int[] tri, int[] fourth, Vec3[] coefficients,
                                            List<(int, int)> neighbours, CorrespondenceOptions o, double wc, double w,
-                                           Vec3[] closest, bool[] hasClosest, TriangleTree targetTree, double diagonal)
+                                           Vec3[] closest, bool[] hasClosest, TriangleTree targetTree, double diagonal, bool[] fitted)
         {
             Mat3 Gradient(int t)
             {
@@ -221,6 +231,7 @@ namespace ExpressionBasis.Correspondence
             for (int v = 0; v < n; v++)
             {
                 if (hasClosest[v]) close += (x[v] - closest[v]).LengthSquared;
+                if (!fitted[v]) continue; // left out (or only in degenerate triangles): not fitted
                 var hit = targetTree.Closest(x[v], Vec3.Zero);
                 if (!hit.Found) continue;
                 sum += hit.Distance;

@@ -11,7 +11,9 @@ namespace ExpressionBasis.Correspondence
     /// Saves and loads a <see cref="MeshCorrespondence"/> (`expression-basis correspond --out map.json`),
     /// so the correspondence is computed once per character pair. Versioned:
     /// {"format": "expression-basis-map", "version": 1, "source": {...}, "target": {...},
-    ///  "alignment": {...}, "pairs": {"source": [...], "target": [...]}, "vertices": {...}, "rounds": [...]}.
+    ///  "alignment": {...}, "pairs": {"source": [...], "target": [...], "weight": [...]}, "vertices": {...}, "rounds": [...]}.
+    /// "pairs.weight" is there only when some pair weighs less than 1 (the rings at the border of
+    /// the template's reach, <see cref="TriangleMapBuilder"/>); without it every pair weighs 1.
     /// The meshes' fingerprints are checked on load, so a map is never applied to other meshes.
     /// </summary>
     public static class MapFile
@@ -29,8 +31,9 @@ namespace ExpressionBasis.Correspondence
             w.Property("propagatedTriangles", c.PropagatedTriangles);
             w.Name("pairs").BeginObject()
              .Name("source").InlineArray(ToDoubles(c.Map.Source))
-             .Name("target").InlineArray(ToDoubles(c.Map.Target))
-             .EndObject();
+             .Name("target").InlineArray(ToDoubles(c.Map.Target));
+            if (Array.Exists(c.Map.Weight, x => x != 1)) w.Name("weight").InlineArray(c.Map.Weight);
+            w.EndObject();
             w.Name("vertices").BeginObject()
              .Name("start").InlineArray(ToDoubles(c.Vertices.Start))
              .Name("source").InlineArray(ToDoubles(c.Vertices.SourceVertex))
@@ -125,6 +128,13 @@ namespace ExpressionBasis.Correspondence
             var ps = r.Indices(pairs, "source", source.Triangles);
             var pt = r.Indices(pairs, "target", target.Triangles);
             if (ps.Length != pt.Length) throw new MarkerException(path, r.LineOf(pairs), "\"pairs.source\" and \"pairs.target\" differ in length");
+            double[] pw = null;
+            if (pairs.ContainsKey("weight"))
+            {
+                pw = r.Numbers(pairs, "weight", ps.Length);
+                for (int i = 0; i < pw.Length; i++)
+                    if (!(pw[i] >= 0 && pw[i] <= 1)) throw new MarkerException(path, r.LineOf(pairs), $"\"pairs.weight\"[{i}] is {pw[i].ToString(CultureInfo.InvariantCulture)}: a pair's weight is in [0, 1]");
+            }
             var vertices = r.Object(r.Field(o, "vertices"), "\"vertices\"");
             var start = r.Indices(vertices, "start", int.MaxValue);
             var sv = r.Indices(vertices, "source", source.Vertices);
@@ -148,7 +158,7 @@ namespace ExpressionBasis.Correspondence
             return new MeshCorrespondence
             {
                 Alignment = alignment,
-                Map = new TriangleMap(ps, pt, null, source.Triangles, target.Triangles),
+                Map = new TriangleMap(ps, pt, pw, source.Triangles, target.Triangles),
                 Vertices = new VertexCorrespondence(start, sv, weight),
                 Source = s,
                 Target = t,

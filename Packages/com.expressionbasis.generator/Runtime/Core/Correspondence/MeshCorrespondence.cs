@@ -24,20 +24,25 @@ namespace ExpressionBasis.Correspondence
         public Vec3[] DeformedSource { get; set; }
 
         /// <summary>Validates the markers against both meshes, deforms the source onto the target,
-        /// and builds M. <paramref name="markerFile"/> names the markers in messages.</summary>
+        /// and builds M. <paramref name="markerFile"/> names the markers in messages. Source pieces
+        /// that no marker touches are left out of the fit and of M (refused instead with
+        /// <see cref="CorrespondenceOptions.RequireAllPieces"/>); target pieces that no marker
+        /// touches get no partners (the transfer holds them or moves them rigidly).</summary>
         public static MeshCorrespondence Compute(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
                                                  MarkerSet markers, string markerFile, CorrespondenceOptions options = null,
                                                  Action<CorrespondenceRound> progress = null, CancellationToken cancel = default)
         {
             options ??= new CorrespondenceOptions();
-            Validate(source, sourceTriangles, target, targetTriangles, markers, markerFile);
-            var deformation = CorrespondenceSolver.Deform(source, sourceTriangles, target, targetTriangles, markers, options, progress, cancel);
+            Validate(source, sourceTriangles, target, targetTriangles, markers, markerFile, options.RequireAllPieces);
+            var marked = MarkedTriangles(source, sourceTriangles, markers);
+            var deformation = CorrespondenceSolver.Deform(source, sourceTriangles, target, targetTriangles, markers, options, progress, cancel, marked);
             double diagonal = Bounds.Diagonal(target);
             var sourceValid = ValidTriangles(deformation.Deformed, sourceTriangles);
+            for (int t = 0; t < sourceValid.Length; t++) sourceValid[t] &= marked[t];
             var targetValid = ValidTriangles(target, targetTriangles);
             var pieces = new PieceMatching(source.Length, sourceTriangles, target.Length, targetTriangles, markers);
             var map = TriangleMapBuilder.Build(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, targetValid,
-                                               options.MaxDistance * diagonal, pieces, out int propagated);
+                                               options.MaxDistance * diagonal, pieces, Math.Max(0, options.CoverageRings), out int propagated);
             var result = new MeshCorrespondence
             {
                 Alignment = deformation.Alignment,
@@ -49,6 +54,21 @@ namespace ExpressionBasis.Correspondence
                 DeformedSource = deformation.Deformed,
             };
             result.Rounds.AddRange(deformation.Rounds);
+            return result;
+        }
+
+        /// <summary>Source triangles in a piece that some marker touches: the pieces that are
+        /// transferred. Pieces by usable triangles, as <see cref="Validate"/> counts them, so that
+        /// every piece the fit solves for holds a marker.</summary>
+        public static bool[] MarkedTriangles(Vec3[] source, int[] sourceTriangles, MarkerSet markers)
+        {
+            var valid = ValidTriangles(source, sourceTriangles);
+            var piece = MeshAdjacency.Pieces(source.Length, sourceTriangles, valid, out int pieces);
+            var marked = new bool[pieces];
+            foreach (var p in markers.Pairs)
+                if ((uint)p.Source < (uint)piece.Length && piece[p.Source] >= 0) marked[piece[p.Source]] = true;
+            var result = new bool[valid.Length];
+            for (int t = 0; t < valid.Length; t++) result[t] = valid[t] && marked[piece[sourceTriangles[3 * t]]];
             return result;
         }
 
@@ -64,9 +84,12 @@ namespace ExpressionBasis.Correspondence
         /// <summary>
         /// Bad markers stop with a message naming the marker file and the pair: indices out of
         /// range, duplicates, a marker on a vertex that only degenerate triangles touch, fewer than
-        /// three non-collinear markers (the alignment needs them), a source piece without a marker.
+        /// three non-collinear markers (the alignment needs them), and, with
+        /// <paramref name="requireAllPieces"/>, a source piece without a marker (without it, such a
+        /// piece is left out of the transfer).
         /// </summary>
-        public static void Validate(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles, MarkerSet markers, string file)
+        public static void Validate(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles, MarkerSet markers, string file,
+                                    bool requireAllPieces = false)
         {
             var problems = markers.Validate(source.Length, target.Length);
             if (problems.Count > 0) throw new MarkerException(file, 0, string.Join("; ", problems));
@@ -87,6 +110,7 @@ namespace ExpressionBasis.Correspondence
                 throw new MarkerException(file, 0, $"{markers.Pairs.Count} marker pair(s): at least 3, not on one line, are needed to align the meshes (a few dozen give a good correspondence)");
             if (!SpanAPlane(markers.Pairs.Select(p => source[p.Source]).ToList()))
                 throw new MarkerException(file, 0, "the markers lie on one line on the source: the alignment needs at least 3 markers not on one line");
+            if (!requireAllPieces) return;
             var piece = MeshAdjacency.Pieces(source.Length, sourceTriangles, sourceValid, out int pieces);
             var marked = new bool[pieces];
             foreach (var p in markers.Pairs) if (piece[p.Source] >= 0) marked[piece[p.Source]] = true;

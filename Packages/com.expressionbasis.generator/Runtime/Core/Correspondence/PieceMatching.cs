@@ -8,14 +8,16 @@ namespace ExpressionBasis.Correspondence
     /// source piece (an eyeball, a tooth, the face) matches the target pieces its markers land on,
     /// and a target piece the source pieces whose markers land on it. Closest points and triangle
     /// matches are looked for only there, so an eyeball's triangles never pair with the eyelid's
-    /// just because the eyelid is nearer. A target piece without markers may match any source piece.
+    /// just because the eyelid is nearer. A piece without markers matches nothing: a source piece
+    /// without one is left out of the transfer, and a target piece without one (the target's own
+    /// teeth, lashes, hair cards) has no counterpart, so it gets no partners in M.
     /// </summary>
     public sealed class PieceMatching
     {
         public int[] SourceTrianglePiece { get; }
         public int[] TargetTrianglePiece { get; }
-        /// <summary>For each source piece, the target pieces it may match (never empty: every
-        /// source piece has a marker).</summary>
+        /// <summary>For each source piece, the target pieces it may match (none for a piece
+        /// without markers).</summary>
         public bool[][] TargetPiecesOfSource { get; }
         /// <summary>For each target piece, the source pieces it may match.</summary>
         public bool[][] SourcePiecesOfTarget { get; }
@@ -39,11 +41,10 @@ namespace ExpressionBasis.Correspondence
                 TargetPiecesOfSource[s][t] = true;
                 SourcePiecesOfTarget[t][s] = true;
             }
-            foreach (var allowed in new[] { TargetPiecesOfSource, SourcePiecesOfTarget })
-                foreach (var row in allowed)
-                    if (System.Array.IndexOf(row, true) < 0)
-                        for (int k = 0; k < row.Length; k++) row[k] = true; // unmarked: anything
         }
+
+        /// <summary>Whether a marker touches target piece <paramref name="piece"/> (else it matches nothing).</summary>
+        public bool IsMarkedTarget(int piece) => piece >= 0 && System.Array.IndexOf(SourcePiecesOfTarget[piece], true) >= 0;
 
         static int[] TrianglePieces(int[] triangles, int[] vertexPiece)
         {
@@ -52,7 +53,7 @@ namespace ExpressionBasis.Correspondence
             return p;
         }
 
-        /// <summary>Allowed target pieces for a source vertex (all when it is in no piece).</summary>
+        /// <summary>Allowed target pieces for a source vertex (null, all, when it is in no piece).</summary>
         public bool[] TargetsForSourceVertex(int v) => SourceVertexPiece[v] >= 0 ? TargetPiecesOfSource[SourceVertexPiece[v]] : null;
         public bool[] SourcesForTargetVertex(int v) => TargetVertexPiece[v] >= 0 ? SourcePiecesOfTarget[TargetVertexPiece[v]] : null;
     }

@@ -6,7 +6,10 @@ namespace ExpressionBasis.Correspondence
     /// <summary>
     /// Equation (6): M = {(S₁, T₁), …}: target triangle Tᵢ should deform like source triangle Sᵢ.
     /// Many-to-many in general; the identity when source and target share a topology. A pair may
-    /// carry a weight (1 for the paper's plain sum).
+    /// carry a weight (1 for the paper's plain sum). A weight below 1 is a partial cover: the
+    /// border rings of the template's reach (<see cref="TriangleMapBuilder"/>), where the transfer
+    /// gives the rest of the triangle's term, 1 − its largest pair weight, to the identity; a
+    /// target triangle without a pair keeps the identity altogether.
     /// </summary>
     public sealed class TriangleMap
     {

@@ -7,19 +7,32 @@ namespace ExpressionBasis.Correspondence
     /// Builds M (equation (6)) from the source deformed onto the target (Sumner &amp; Popović §5.2):
     /// each target triangle is paired with the deformed-source triangle under its centroid, and
     /// each source triangle with the target triangle under its centroid — closest points on the
-    /// surface, normals within 90°, within a distance — so M is many-to-many and covers the target.
-    /// Target triangles left without a partner take their neighbours' partners, so they deform
-    /// with their neighbours instead of floating.
+    /// surface, normals within 90°, within a distance, and only where no other part of the
+    /// query's own mesh is much nearer (<see cref="MutualClosest"/>) — so M is many-to-many and
+    /// covers the target as far as the template reaches.
+    /// <para>
+    /// Target triangles left without a partner take their neighbours' partners, ring by ring
+    /// (each the union of its neighbours' one ring nearer), for at most <c>rings</c> rings. An
+    /// uncovered region that lies within those rings everywhere (a hole in the fit, a thin strip
+    /// at its border) is filled at full weight, so it deforms with its neighbours. A larger one is
+    /// beyond the template's reach (the neck and torso under a face template, the back of a head):
+    /// its first rings get the partners at weights falling as 1 − r / (rings + 1), so that the
+    /// template's gradients fade out over them, and the rest no partner at all: the transfer
+    /// keeps it close to the neutral and holds what lies far beyond (<see cref="Solve.TargetCoverage"/>).
+    /// Nothing travels farther than <c>rings</c> triangles, so a chin's jawOpen gradient cannot
+    /// run down a neck.
+    /// </para>
     /// </summary>
     public static class TriangleMapBuilder
     {
         public static TriangleMap Build(Vec3[] deformedSource, int[] sourceTriangles, bool[] sourceValid,
                                         Vec3[] target, int[] targetTriangles, bool[] targetValid,
-                                        double maxDistance, PieceMatching pieces, out int propagated)
+                                        double maxDistance, PieceMatching pieces, int rings, out int propagated)
         {
             int ms = sourceTriangles.Length / 3, mt = targetTriangles.Length / 3;
             var sourceTree = new TriangleTree(deformedSource, sourceTriangles, sourceValid);
             var targetTree = new TriangleTree(target, targetTriangles, targetValid);
+            double tolerance = MutualClosest.Tolerance * CorrespondenceSolver.MeanEdgeLength(target, targetTriangles);
             var pairs = new HashSet<long>();
             var partner = new List<int>[mt];
             void Add(int s, int t)
@@ -29,43 +42,87 @@ namespace ExpressionBasis.Correspondence
             for (int t = 0; t < mt; t++)
             {
                 if (!targetValid[t]) continue;
+                if (pieces != null && !pieces.IsMarkedTarget(pieces.TargetTrianglePiece[t])) continue; // no counterpart
                 var hit = sourceTree.Closest(Centroid(target, targetTriangles, t), targetTree.Normal(t), maxDistance,
                                              pieces?.SourceTrianglePiece, pieces?.SourcePiecesOfTarget[pieces.TargetTrianglePiece[t]]);
-                if (hit.Found) Add(hit.Triangle, t);
+                if (hit.Found && !MutualClosest.AnotherPartIsNearer(targetTree, hit.Point, sourceTree.Normal(hit.Triangle), hit.Distance, tolerance,
+                                                                   pieces?.TargetTrianglePiece, pieces?.TargetPiecesOfSource[pieces.SourceTrianglePiece[hit.Triangle]]))
+                    Add(hit.Triangle, t);
             }
             for (int s = 0; s < ms; s++)
             {
                 if (!sourceValid[s]) continue;
                 var hit = targetTree.Closest(Centroid(deformedSource, sourceTriangles, s), sourceTree.Normal(s), maxDistance,
                                              pieces?.TargetTrianglePiece, pieces?.TargetPiecesOfSource[pieces.SourceTrianglePiece[s]]);
-                if (hit.Found) Add(s, hit.Triangle);
+                if (hit.Found && !MutualClosest.AnotherPartIsNearer(sourceTree, hit.Point, targetTree.Normal(hit.Triangle), hit.Distance, tolerance,
+                                                                   pieces?.SourceTrianglePiece, pieces?.SourcePiecesOfTarget[pieces.TargetTrianglePiece[hit.Triangle]]))
+                    Add(s, hit.Triangle);
             }
 
-            // Uncovered target triangles: breadth-first from covered neighbours.
-            propagated = 0;
+            // Uncovered target triangles: ring by ring from the covered ones, at most `rings` rings.
             var neighbours = MeshAdjacency.NeighbourLists(targetTriangles, targetValid);
-            var queue = new Queue<int>();
-            for (int t = 0; t < mt; t++) if (partner[t] != null) queue.Enqueue(t);
-            while (queue.Count > 0)
+            const int Covered = 0, Beyond = int.MaxValue;
+            var ring = new int[mt];
+            var frontier = new List<int>();
+            for (int t = 0; t < mt; t++)
             {
-                int t = queue.Dequeue();
-                foreach (int u in neighbours[t])
-                {
-                    if (partner[u] != null || !targetValid[u]) continue;
-                    foreach (int s in partner[t]) Add(s, u);
-                    propagated++;
-                    queue.Enqueue(u);
-                }
+                ring[t] = partner[t] != null ? Covered : Beyond;
+                if (partner[t] != null) frontier.Add(t);
             }
+            for (int r = 1; r <= rings && frontier.Count > 0; r++)
+            {
+                var next = new List<int>();
+                foreach (int t in frontier)
+                    foreach (int u in neighbours[t])
+                    {
+                        if (!targetValid[u] || (ring[u] != Beyond && ring[u] != r)) continue;
+                        if (ring[u] == Beyond) { ring[u] = r; next.Add(u); }
+                        foreach (int s in partner[t]) Add(s, u);
+                    }
+                frontier = next;
+            }
+            // A region the rings fill entirely (no triangle of it beyond them) is a hole: full weight.
+            var full = new bool[mt];
+            var seen = new bool[mt];
+            var component = new List<int>();
+            var stack = new Stack<int>();
+            propagated = 0;
+            for (int t = 0; t < mt; t++)
+            {
+                if (ring[t] == Covered || ring[t] == Beyond || seen[t]) continue;
+                component.Clear();
+                bool enclosed = true;
+                seen[t] = true;
+                stack.Push(t);
+                while (stack.Count > 0)
+                {
+                    int u = stack.Pop();
+                    component.Add(u);
+                    foreach (int w in neighbours[u])
+                    {
+                        if (ring[w] == Covered || seen[w]) continue;
+                        if (ring[w] == Beyond) { enclosed = false; continue; }
+                        seen[w] = true;
+                        stack.Push(w);
+                    }
+                }
+                propagated += component.Count;
+                if (enclosed) foreach (int u in component) full[u] = true;
+            }
+
             var source = new List<int>(pairs.Count);
             var targetList = new List<int>(pairs.Count);
+            var weight = new List<double>(pairs.Count);
+            bool weighted = false;
             for (int t = 0; t < mt; t++)
             {
                 if (partner[t] == null) continue;
                 partner[t].Sort();
-                foreach (int s in partner[t]) { source.Add(s); targetList.Add(t); }
+                double w = ring[t] == Covered || full[t] ? 1.0 : 1.0 - ring[t] / (rings + 1.0);
+                if (w != 1) weighted = true;
+                foreach (int s in partner[t]) { source.Add(s); targetList.Add(t); weight.Add(w); }
             }
-            return new TriangleMap(source.ToArray(), targetList.ToArray(), null, ms, mt);
+            return new TriangleMap(source.ToArray(), targetList.ToArray(), weighted ? weight.ToArray() : null, ms, mt);
         }
 
         /// <summary>Each target vertex as a barycentric point of the deformed source surface
@@ -82,6 +139,7 @@ namespace ExpressionBasis.Correspondence
             for (int v = 0; v < n; v++)
             {
                 var allowed = pieces?.SourcesForTargetVertex(v);
+                if (allowed != null && System.Array.IndexOf(allowed, true) < 0) allowed = null; // no counterpart: the nearest transferred piece
                 var hit = tree.Closest(target[v], normals[v], double.PositiveInfinity, pieces?.SourceTrianglePiece, allowed);
                 if (!hit.Found) hit = tree.Closest(target[v], Vec3.Zero, double.PositiveInfinity, pieces?.SourceTrianglePiece, allowed);
                 if (!hit.Found) hit = tree.Closest(target[v], Vec3.Zero);

@@ -67,14 +67,21 @@ namespace ExpressionBasis.Solve
             result.DegenerateSourceTriangles = frames.DegenerateCount;
             // Each pair's weight in the sum (area, so that thin triangles count for little); 0 leaves it out.
             var weight = PairWeights.Compute(map, op.Valid, frames.Valid, target, input.TargetTriangles, alignedSource, input.SourceTriangles);
+            // How far M reaches: the identity where it does not, held vertices beyond, pieces without a counterpart.
+            var coverage = TargetCoverage.Of(map, target, input.TargetTriangles, op.Valid, options.HoldDistance * targetDiagonal);
             var usedTriangle = new bool[op.Valid.Length];
             for (int p = 0; p < map.Count; p++)
                 if (weight[p] > 0) usedTriangle[map.Target[p]] = true;
+            for (int t = 0; t < usedTriangle.Length; t++)
+                if (coverage.IdentityWeight[t] > 0) usedTriangle[t] = true;
 
-            // Which target vertices are held: still ones (pinning) and one anchor per piece.
+            // Which target vertices are held: still ones (pinning), those beyond M's reach or in
+            // pieces without a counterpart, and one anchor per piece.
             double pinTolerance = options.PinTolerance * sourceDiagonal;
             var still = options.Pin ? StillVertices(vertices, MovedVertices(source, shapes, pinTolerance)) : null;
-            var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still);
+            var fixedVertices = FixedVertices.Plan(target, input.TargetTriangles, usedTriangle, still, coverage.Held, coverage.Covered);
+            var follow = options.UnmatchedPieces == UnmatchedPieceMotion.Follow
+                ? new RigidFollow(target, input.TargetTriangles, op.Valid, coverage) : null;
             if (options.Pin) WarnAboutShapesThatMoveEverything(result, input, pinTolerance, vertices, fixedVertices);
             var localDeformation = LocalDeformations(fixedVertices, input.TargetTriangles, alignedSource,
                                                      input.DeformedSource ?? target, input.SourceTriangles, map, weight);
@@ -82,8 +89,13 @@ namespace ExpressionBasis.Solve
             result.AnchorCount = fixedVertices.AnchorCount;
             result.IsolatedCount = fixedVertices.IsolatedCount;
             result.ComponentCount = fixedVertices.ComponentCount;
+            result.UncoveredCount = fixedVertices.UncoveredCount;
+            result.UnmatchedCount = fixedVertices.UnmatchedCount;
+            result.UnmatchedPieceCount = coverage.UnmatchedPieces.Count;
+            result.FollowingPieceCount = follow?.PieceCount ?? 0;
+            result.IdentityTriangleCount = coverage.IdentityTriangleCount;
 
-            var normal = new NormalEquations(op, map, weight, fixedVertices);
+            var normal = new NormalEquations(op, map, weight, fixedVertices, coverage.IdentityWeight);
             result.FreeVertexCount = normal.FreeCount;
             Phase("gradient operator");
 
@@ -130,6 +142,7 @@ namespace ExpressionBasis.Solve
                     int c = normal.Column[v];
                     if (c >= 0) x[v] = new Vec3(columns[3 * e][c], columns[3 * e + 1][c], columns[3 * e + 2][c]);
                 }
+                follow?.Apply(target, x);
                 result.Shapes[e] = x;
                 result.Statistics[e] = Measure(x, target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });

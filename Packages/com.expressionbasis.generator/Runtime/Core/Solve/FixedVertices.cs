@@ -13,6 +13,12 @@ namespace ExpressionBasis.Solve
         Anchor,
         /// <summary>Touched by no usable triangle (unreferenced, or only in degenerate ones).</summary>
         Isolated,
+        /// <summary>In a piece the template reaches, but beyond its reach (no triangle of it has a
+        /// partner in M): held at the target neutral.</summary>
+        Uncovered,
+        /// <summary>In a target piece with no counterpart (no marker on it, no partner in M): held
+        /// at the neutral, or moved rigidly with the transferred surface nearest to it.</summary>
+        Unmatched,
     }
 
     /// <summary>
@@ -27,6 +33,8 @@ namespace ExpressionBasis.Solve
         public int PinnedCount { get; }
         public int AnchorCount { get; }
         public int IsolatedCount { get; }
+        public int UncoveredCount { get; }
+        public int UnmatchedCount { get; }
         /// <summary>Anchors and isolated vertices: their position follows the mapped source displacement.</summary>
         public int[] Moving { get; }
         /// <summary>Each vertex's piece (connected through used triangles), 0 … ComponentCount − 1;
@@ -44,6 +52,8 @@ namespace ExpressionBasis.Solve
                 if (k == FixedKind.Pinned) PinnedCount++;
                 else if (k == FixedKind.Anchor) AnchorCount++;
                 else if (k == FixedKind.Isolated) IsolatedCount++;
+                else if (k == FixedKind.Uncovered) UncoveredCount++;
+                else if (k == FixedKind.Unmatched) UnmatchedCount++;
             }
         }
 
@@ -52,10 +62,17 @@ namespace ExpressionBasis.Solve
         /// <summary>
         /// <paramref name="usedTriangle"/>: target triangles in the least-squares sum.
         /// <paramref name="still"/>: target vertices that no expression moves (null: pin nothing).
-        /// A piece (connected by used triangles) without a still vertex gets one anchor, the
-        /// vertex nearest its centroid.
+        /// <paramref name="held"/>: vertices the caller holds itself (<see cref="FixedKind.Uncovered"/>,
+        /// <see cref="FixedKind.Unmatched"/>; <see cref="FixedKind.Free"/> elsewhere; null: none).
+        /// A piece (connected by used triangles) without a still vertex gets one anchor, the vertex
+        /// nearest the centroid of its <paramref name="anchorable"/> vertices (null: all; those the
+        /// template covers, so that the anchor's sampled displacement is the template's own). Held
+        /// vertices do not stand in for it: they hold what the template does not reach, through
+        /// the light membrane of <see cref="TargetCoverage"/>, and the piece's position is the
+        /// template's to give.
         /// </summary>
-        public static FixedVertices Plan(Vec3[] target, int[] triangles, bool[] usedTriangle, bool[] still)
+        public static FixedVertices Plan(Vec3[] target, int[] triangles, bool[] usedTriangle, bool[] still, FixedKind[] held = null,
+                                         bool[] anchorable = null)
         {
             int n = target.Length;
             var piece = MeshAdjacency.Pieces(n, triangles, usedTriangle, out int pieces);
@@ -67,6 +84,11 @@ namespace ExpressionBasis.Solve
             for (int v = 0; v < n; v++)
             {
                 int r = piece[v];
+                if (held != null && held[v] != FixedKind.Free)
+                {
+                    kind[v] = held[v];
+                    continue;
+                }
                 if (r < 0)
                 {
                     kind[v] = FixedKind.Isolated; // touched by no used triangle
@@ -74,6 +96,15 @@ namespace ExpressionBasis.Solve
                     continue;
                 }
                 if (still != null && still[v]) { kind[v] = FixedKind.Pinned; hasPin[r] = true; }
+            }
+            // Anchor candidates: the free vertices the template covers, or every free one of a piece that has none.
+            var candidates = new int[pieces];
+            for (int v = 0; v < n; v++)
+                if (piece[v] >= 0 && kind[v] == FixedKind.Free && (anchorable == null || anchorable[v])) candidates[piece[v]]++;
+            for (int v = 0; v < n; v++)
+            {
+                int r = piece[v];
+                if (r < 0 || kind[v] != FixedKind.Free || (candidates[r] > 0 && anchorable != null && !anchorable[v])) continue;
                 sum[r] += target[v];
                 count[r]++;
             }
@@ -83,7 +114,8 @@ namespace ExpressionBasis.Solve
             for (int v = 0; v < n; v++)
             {
                 int r = piece[v];
-                if (r < 0 || hasPin[r]) continue;
+                if (r < 0 || hasPin[r] || kind[v] != FixedKind.Free || count[r] == 0) continue;
+                if (candidates[r] > 0 && anchorable != null && !anchorable[v]) continue;
                 double d = (target[v] - sum[r] / count[r]).LengthSquared;
                 if (d < bestDistance[r]) { bestDistance[r] = d; best[r] = v; }
             }

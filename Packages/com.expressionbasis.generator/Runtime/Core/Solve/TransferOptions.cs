@@ -12,6 +12,17 @@ namespace ExpressionBasis.Solve
         /// <summary>Align the source neutral to the target with a similarity transform first.</summary>
         public bool Align { get; set; } = true;
 
+        /// <summary>What the target's pieces without a counterpart on the source (no marker on
+        /// them: its own teeth, eyeballs, lashes, hair cards, clothes) do: stay at the neutral, or
+        /// move rigidly with the transferred surface nearest to them (<c>--unmatched-pieces</c>).</summary>
+        public UnmatchedPieceMotion UnmatchedPieces { get; set; } = UnmatchedPieceMotion.Stay;
+
+        /// <summary>Target vertices of a piece the template reaches that lie farther than this
+        /// fraction of the target's bounding-box diagonal from every triangle the template covers
+        /// are held at the neutral (the back of a head and the neck under a face template); the
+        /// surface between moves as a light membrane attached to what the template moves.</summary>
+        public double HoldDistance { get; set; } = 0.05;
+
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
     }

@@ -25,6 +25,15 @@ namespace ExpressionBasis.Solve
         public int AnchorCount { get; set; }
         public int IsolatedCount { get; set; }
         public int ComponentCount { get; set; }
+        /// <summary>Target vertices beyond M's reach, held at the neutral (<see cref="TargetCoverage"/>).</summary>
+        public int UncoveredCount { get; set; }
+        /// <summary>Target vertices in pieces without a counterpart, and those pieces.</summary>
+        public int UnmatchedCount { get; set; }
+        public int UnmatchedPieceCount { get; set; }
+        /// <summary>Unmatched pieces moved rigidly (<see cref="UnmatchedPieceMotion.Follow"/>); the others stay.</summary>
+        public int FollowingPieceCount { get; set; }
+        /// <summary>Target triangles with an identity term (the border rings and the first ring beyond).</summary>
+        public int IdentityTriangleCount { get; set; }
         public int DegenerateTargetTriangles { get; set; }
         public int DegenerateSourceTriangles { get; set; }
         public int FactorNonZeros { get; set; }

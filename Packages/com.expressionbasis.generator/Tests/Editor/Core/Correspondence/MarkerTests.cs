@@ -19,10 +19,10 @@ namespace ExpressionBasis.Tests.Correspondence
             new MarkerPair(3010, 3010), new MarkerPair(3156, 3156),
         });
 
-        static void Check(MarkerSet m, ObjMesh target = null)
+        static void Check(MarkerSet m, ObjMesh target = null, bool requireAllPieces = false)
         {
             target ??= Source;
-            MeshCorrespondence.Validate(Source.Positions, Source.Triangles, target.Positions, target.Triangles, m, "m.json");
+            MeshCorrespondence.Validate(Source.Positions, Source.Triangles, target.Positions, target.Triangles, m, "m.json", requireAllPieces);
         }
 
         [Test]
@@ -85,12 +85,26 @@ namespace ExpressionBasis.Tests.Correspondence
         }
 
         [Test]
-        public void APieceWithoutAMarkerIsNamed()
+        public void APieceWithoutAMarkerIsNamedWhenEveryPieceIsRequired()
         {
             // The sample has three pieces (head, two eyes); markers only on the head.
             var m = new MarkerSet(new[] { new MarkerPair(100, 100), new MarkerPair(900, 900), new MarkerPair(2000, 2000) });
-            var e = Assert.Throws<MarkerException>(() => Check(m));
-            Assert.That(e.Message, Does.Contain("3 connected pieces").And.Contain("2 piece(s) have none"));
+            var e = Assert.Throws<MarkerException>(() => Check(m, requireAllPieces: true));
+            Assert.That(e.Message, Is.EqualTo(
+                "m.json: 3 markers for a source of 3 connected pieces: 2 piece(s) have none (for example the pieces of source vertices 3010, 3156); " +
+                "every piece needs at least one marker, or transfer only the pieces that have one"), "the message of the rule before pieces could be left out");
+        }
+
+        [Test]
+        public void APieceWithoutAMarkerIsNoProblemByDefault()
+        {
+            // Without --require-all-pieces the eyes are left out of the transfer instead.
+            var m = new MarkerSet(new[] { new MarkerPair(100, 100), new MarkerPair(900, 900), new MarkerPair(2000, 2000) });
+            Assert.DoesNotThrow(() => Check(m));
+            var marked = MeshCorrespondence.MarkedTriangles(Source.Positions, Source.Triangles, m);
+            var piece = MeshAdjacency.Pieces(Source.VertexCount, Source.Triangles, null, out _);
+            for (int t = 0; t < marked.Length; t++)
+                Assert.That(marked[t], Is.EqualTo(piece[Source.Triangles[3 * t]] == 0), $"triangle {t}: only the head's are transferred");
         }
 
         [Test]
