@@ -20,6 +20,7 @@ namespace ExpressionBasis.Pipeline
         public const string GenerateUsage =
 @"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
                                 [--markers M.json | --map map.json] [--no-pin] [--pin-tolerance F]
+                                [--require-all-pieces] [--unmatched-pieces stay|follow]
                                 [--no-align] [--report R.json] [--gltf G.gltf] [--preview P.png]
                                 [--threads N] [--quiet]
 
@@ -33,6 +34,11 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --out DIR                output folder (created if needed; inputs are never overwritten)
   --markers M.json         correspondence markers, when the meshes differ in topology
   --map map.json           a saved triangle map (from `expression-basis correspond`)
+  --require-all-pieces     refuse a source piece (connected part: a tooth, an eyeball) that no
+                           marker touches; by default it is left out of the transfer
+  --unmatched-pieces M     what target pieces that no marker touches (their own teeth, lashes,
+                           hair cards) do: stay at the neutral (default), or follow: move
+                           rigidly with the transferred surface nearest to them
   --no-pin                 do not hold still vertices at the target neutral
   --pin-tolerance F        a vertex is still if no expression moves it more than F × the
                            source's bounding-box diagonal (default 1e-6)
@@ -50,7 +56,7 @@ Exit codes: 0 success, 2 usage error, 3 bad input, 130 interrupted (Ctrl-C), 143
 
         public const string CorrespondUsage =
 @"usage: expression-basis correspond --source-neutral S.obj --target-neutral T.obj --markers M.json --out map.json
-                                  [--no-align] [--report R.json] [--quiet]
+                                  [--require-all-pieces] [--no-align] [--report R.json] [--quiet]
 
 Computes the correspondence between two meshes of different topology from markers (pairs of
 source and target vertex indices, 0-based in the order of the `v` lines):
@@ -58,7 +64,8 @@ source and target vertex indices, 0-based in the order of the `v` lines):
 It deforms the source onto the target (smoothness, identity and closest-point terms, markers
 held) and saves the triangle map M for `generate --map map.json`. Each round's energy and the
 fit's distance to the target go to stderr and to the report. The meshes may differ in place,
-orientation and unit: the markers' similarity alignment comes first (--no-align: they do not).";
+orientation and unit: the markers' similarity alignment comes first (--no-align: they do not).
+Source pieces that no marker touches are left out of the map (--require-all-pieces refuses them).";
 
         public const string MainUsage =
 @"usage: expression-basis <command> [options]
@@ -181,7 +188,7 @@ commands:
         static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err, CancellationToken cancel)
         {
             string source = null, target = null, markers = null, outPath = null, report = null;
-            bool quiet = false, align = true;
+            bool quiet = false, align = true, requireAllPieces = false;
             for (int i = 0; i < args.Count; i++)
             {
                 switch (args[i])
@@ -193,6 +200,7 @@ commands:
                     case "--out": outPath = Value(args, ref i); break;
                     case "--report": report = Value(args, ref i); break;
                     case "--quiet": quiet = true; break;
+                    case "--require-all-pieces": requireAllPieces = true; break;
                     default: throw new UsageException($"unknown option '{args[i]}' for correspond (see `expression-basis correspond --help`)");
                 }
             }
@@ -213,7 +221,7 @@ commands:
             var s = ObjMesh.Read(source, keepLayout: false);
             var t = ObjMesh.Read(target, keepLayout: false);
             var c = CorrespondenceStep.Compute(s.Positions, s.Triangles, t.Positions, t.Triangles, MarkerSet.Read(markers), markers,
-                                               new CorrespondenceOptions { Align = align }, log, null, cancel);
+                                               new CorrespondenceOptions { Align = align, RequireAllPieces = requireAllPieces }, log, null, cancel);
             AtomicFile.WriteAllText(outPath, Correspondence.MapFile.ToJson(c));
             if (report != null)
             {
@@ -248,6 +256,13 @@ commands:
                     case "--no-pin": o.Pin = false; break;
                     case "--no-align": o.Align = false; break;
                     case "--quiet": o.Quiet = true; break;
+                    case "--require-all-pieces": o.RequireAllPieces = true; break;
+                    case "--unmatched-pieces":
+                        var mode = Value(args, ref i);
+                        if (mode == "stay") o.UnmatchedPieces = Solve.UnmatchedPieceMotion.Stay;
+                        else if (mode == "follow") o.UnmatchedPieces = Solve.UnmatchedPieceMotion.Follow;
+                        else throw new UsageException($"--unmatched-pieces '{mode}' is not stay or follow");
+                        break;
                     case "--threads":
                         var n = Value(args, ref i);
                         if (!int.TryParse(n, NumberStyles.None, CultureInfo.InvariantCulture, out int threads) || threads < 0)

@@ -30,7 +30,8 @@ namespace ExpressionBasis.Pipeline
                 TargetObjFile = o.TargetNeutral,
                 MarkersFile = o.MarkersPath,
                 MapFile = o.MapPath,
-                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads },
+                Correspondence = new Correspondence.CorrespondenceOptions { RequireAllPieces = o.RequireAllPieces },
+                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads, UnmatchedPieces = o.UnmatchedPieces },
             };
             q.ShapeFiles.AddRange(shapes);
             q.ShapeNames.AddRange(shapes.Select(ShapePaths.ShapeName));

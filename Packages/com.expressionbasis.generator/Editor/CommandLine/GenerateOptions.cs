@@ -22,6 +22,10 @@ namespace ExpressionBasis.Pipeline
         public string MarkersPath { get; set; }
         /// <summary>A saved triangle map (different topologies).</summary>
         public string MapPath { get; set; }
+        /// <summary>Refuse a source piece without a marker (off: it is left out of the transfer).</summary>
+        public bool RequireAllPieces { get; set; }
+        /// <summary>What the target's pieces without a counterpart do: stay at the neutral or follow.</summary>
+        public Solve.UnmatchedPieceMotion UnmatchedPieces { get; set; } = Solve.UnmatchedPieceMotion.Stay;
         /// <summary>Print progress on stderr.</summary>
         public bool Quiet { get; set; }
         /// <summary>Cores to use (0: all).</summary>

@@ -27,6 +27,8 @@ namespace ExpressionBasis.Output
                 ["targetNeutral"] = q.TargetName,
                 ["shapes"] = q.ShapeFiles.Count.ToString(CultureInfo.InvariantCulture),
                 ["pin"] = q.Transfer.Pin ? "on" : "off",
+                ["unmatchedPieces"] = q.Transfer.UnmatchedPieces == Solve.UnmatchedPieceMotion.Follow ? "follow" : "stay",
+                ["requireAllPieces"] = (q.Correspondence?.RequireAllPieces ?? false) ? "on" : "off",
                 ["markers"] = q.MarkersFile ?? (q.Markers != null ? q.MarkersLabel : null),
                 ["map"] = q.MapFile,
             };
@@ -40,6 +42,7 @@ namespace ExpressionBasis.Output
                      .Name("rounds").BeginArray();
                     foreach (var round in c.Rounds) MapFile.Round(w, round);
                     w.EndArray().EndObject();
+                    r.Pieces?.Write(w, q.Transfer.UnmatchedPieces);
                 }, r.Warnings));
         }
     }

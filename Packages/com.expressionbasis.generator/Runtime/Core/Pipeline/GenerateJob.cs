@@ -39,6 +39,7 @@ namespace ExpressionBasis.Pipeline
             Mark(r, "read", clock);
 
             Correspond(q, r);
+            DescribePieces(q, r);
             Mark(r, "correspondence", clock);
 
             Transfer(q, r);
@@ -198,6 +199,15 @@ namespace ExpressionBasis.Pipeline
             Log.WriteLine("  " + r.CorrespondenceNote);
         }
 
+        /// <summary>Across topologies: which pieces M transfers and which it leaves out, in the log.</summary>
+        void DescribePieces(GenerateRequest q, GenerateResult r)
+        {
+            if (r.Correspondence == null) return;
+            r.Pieces = PieceSummary.Of(r.SourceNeutral, r.TargetPositions, r.TargetTriangles, r.TargetIsFile ? r.Target : null, r.Correspondence.Map);
+            Log.WriteLine("  " + r.Pieces.SourceLine());
+            Log.WriteLine("  " + r.Pieces.TargetLine(q.Transfer.UnmatchedPieces));
+        }
+
         /// <summary>The correspondence options of a request: its own, aligned as the transfer is.</summary>
         public static CorrespondenceOptions CorrespondenceOptionsOf(GenerateRequest q)
         {
@@ -208,6 +218,8 @@ namespace ExpressionBasis.Pipeline
                 IdentityWeight = o.IdentityWeight,
                 ClosestPointWeights = o.ClosestPointWeights,
                 MaxDistance = o.MaxDistance,
+                RequireAllPieces = o.RequireAllPieces,
+                CoverageRings = o.CoverageRings,
                 Align = q.Transfer.Align,
             };
         }
@@ -271,6 +283,10 @@ namespace ExpressionBasis.Pipeline
             var (degrees, axis) = a.AxisAngle();
             Log.WriteLine(FormattableString.Invariant(
                 $"  alignment: scale {a.Scale:G6}, rotation {degrees:F2}° about ({axis.X:F3}, {axis.Y:F3}, {axis.Z:F3}), translation ({a.Translation.X:G4}, {a.Translation.Y:G4}, {a.Translation.Z:G4}); {r.Transfer.PinnedCount} vertices pinned, {r.Transfer.AnchorCount} anchors, {r.Transfer.FreeVertexCount} solved"));
+            var t = r.Transfer;
+            if (t.UncoveredCount > 0 || t.UnmatchedCount > 0)
+                Log.WriteLine($"  held: {t.UncoveredCount} vertices beyond the template's reach (at the neutral, {t.IdentityTriangleCount} triangles blending into it), " +
+                              $"{t.UnmatchedCount} in {t.UnmatchedPieceCount} pieces without a counterpart ({(t.FollowingPieceCount > 0 ? $"{t.FollowingPieceCount} following the nearest transferred surface" : "at the neutral")})");
             foreach (var shape in r.Transfer.Shapes)
                 foreach (var p in shape)
                     if (!p.IsFinite) throw new InvalidOperationException("the solve produced a non-finite position; nothing was written");

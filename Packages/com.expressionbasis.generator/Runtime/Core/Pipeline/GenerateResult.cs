@@ -46,6 +46,9 @@ namespace ExpressionBasis.Pipeline
         public MeshCorrespondence Correspondence { get; internal set; }
         /// <summary>What the correspondence cache did, when the request had one and markers were used.</summary>
         public CorrespondenceCacheUse? CacheUse { get; internal set; }
+        /// <summary>Which pieces of the source are transferred and which left out, and which of the
+        /// target's have a counterpart (different topologies); else null.</summary>
+        public PieceSummary Pieces { get; internal set; }
         /// <summary>One sentence: how the correspondence was obtained; null for the same topology.</summary>
         public string CorrespondenceNote { get; internal set; }
 
