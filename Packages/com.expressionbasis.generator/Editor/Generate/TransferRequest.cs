@@ -21,8 +21,12 @@ namespace ExpressionBasis.Unity.EditorTools
         public MarkerSet Markers;
         /// <summary>Names the markers in messages (the asset's path).</summary>
         public string MarkersName = "correspondence markers";
-        /// <summary>Pinning, its tolerance, alignment and cores: the command line's options.</summary>
+        /// <summary>Pinning, its tolerance, alignment, cores and what the target's pieces without a
+        /// counterpart do: the command line's options.</summary>
         public TransferOptions Transfer = new TransferOptions();
+        /// <summary>The command line's --require-all-pieces: refuse a source piece that no marker
+        /// touches instead of leaving it out.</summary>
+        public bool RequireAllPieces;
         /// <summary>Where correspondences are kept between runs (the window's and batch mode's:
         /// the project's Library/ExpressionBasis/Maps); null computes every time.</summary>
         public CorrespondenceCache CorrespondenceCache;

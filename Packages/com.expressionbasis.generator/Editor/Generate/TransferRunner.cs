@@ -66,6 +66,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 Markers = q.Markers,
                 MarkersName = q.MarkersName,
                 CorrespondenceCache = q.CorrespondenceCache,
+                Correspondence = new CorrespondenceOptions { RequireAllPieces = q.RequireAllPieces },
                 Transfer = q.Transfer,
             };
             r.ShapeFiles.AddRange(q.ShapeFiles);

@@ -23,6 +23,8 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] bool pin = true;
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
+        [SerializeField] bool requireAllPieces;
+        [SerializeField] bool followUnmatched;
         [SerializeField] bool writeObjs;
         [SerializeField] bool createPrefab = true;
         [SerializeField] bool addToScene = true;
@@ -73,6 +75,10 @@ namespace ExpressionBasis.Unity.EditorTools
             pinTolerance = EditorGUILayout.FloatField("Pin tolerance (× diagonal)", pinTolerance);
             EditorGUI.EndDisabledGroup();
             align = EditorGUILayout.Toggle("Align source to target", align);
+            // Off: source pieces (teeth, eyeballs, lashes) that no marker touches are left out of the transfer.
+            requireAllPieces = EditorGUILayout.Toggle("Require a marker on every source piece", requireAllPieces);
+            // The target's own teeth, eyeballs, lashes or hair cards: at the neutral, or moved rigidly with the face.
+            followUnmatched = EditorGUILayout.Toggle("Unmarked target pieces follow the face", followUnmatched);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             bool skinned = TargetResolver.SkinnedRendererOf(targetNeutral) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(targetNeutral));
@@ -151,6 +157,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 Pin = pin,
                 PinTolerance = pinTolerance,
                 Align = align,
+                RequireAllPieces = requireAllPieces,
+                UnmatchedPieces = followUnmatched ? UnmatchedPieceMotion.Follow : UnmatchedPieceMotion.Stay,
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
                 AddToScene = addToScene,
@@ -195,7 +203,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 // A copy: the asset may change (or Undo) while the worker thread runs.
                 Markers = markers != null ? markers.ToMarkerSet() : null,
                 MarkersName = markers != null ? MarkersName(markers) : null,
-                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, UnmatchedPieces = s.UnmatchedPieces },
+                RequireAllPieces = s.RequireAllPieces,
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
                 CorrespondenceCache = CorrespondenceCache.ForProject(),
@@ -238,7 +247,8 @@ namespace ExpressionBasis.Unity.EditorTools
             try
             {
                 var outcome = runner.Task.Result;
-                _info = outcome.CorrespondenceNote;
+                _info = outcome.Job.Pieces == null ? outcome.CorrespondenceNote
+                    : outcome.CorrespondenceNote + "\n" + outcome.Job.Pieces.SourceLine() + "\n" + outcome.Job.Pieces.TargetLine(_running.UnmatchedPieces);
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
                 OutputWriter.Save(mesh, _running, _plan, _targetRenderer, _targetMaterials);
                 _preview.SetMeshes(OutputWriter.BuildSourceMesh(outcome, _resultNames), mesh);

@@ -24,6 +24,10 @@ namespace ExpressionBasis.Unity.EditorTools
         public double PinTolerance = 1e-6;
         /// <summary>The command line's alignment (off: --no-align).</summary>
         public bool Align = true;
+        /// <summary>The command line's --require-all-pieces (off: source pieces without a marker are left out).</summary>
+        public bool RequireAllPieces;
+        /// <summary>The command line's --unmatched-pieces: the target's pieces without a counterpart stay or follow.</summary>
+        public ExpressionBasis.Solve.UnmatchedPieceMotion UnmatchedPieces = ExpressionBasis.Solve.UnmatchedPieceMotion.Stay;
         public bool WriteObjs;
         public bool CreatePrefab = true;
         public bool AddToScene = true;

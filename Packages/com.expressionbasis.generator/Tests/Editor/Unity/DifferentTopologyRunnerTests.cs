@@ -143,10 +143,27 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
             e = Assert.Throws<MarkerException>(() => new TransferRunner().Run(Request("other_neutral", few), CancellationToken.None));
             Assert.That(ErrorText.Describe(e), Does.StartWith("Correspondence markers: Assets/Markers.asset").And.Contain("at least 3"));
 
-            // Markers only on the head: the eyes (separate pieces) have none.
+            // Markers only on the head: the eyes (separate pieces) have none, which the window's
+            // "Require a marker on every source piece" (--require-all-pieces) refuses.
             var headOnly = new MarkerSet(GridMarkers().Pairs.Take(56));
-            e = Assert.Throws<MarkerException>(() => new TransferRunner().Run(Request("other_neutral", headOnly), CancellationToken.None));
+            var strict = Request("other_neutral", headOnly);
+            strict.RequireAllPieces = true;
+            e = Assert.Throws<MarkerException>(() => new TransferRunner().Run(strict, CancellationToken.None));
             Assert.That(ErrorText.Describe(e), Does.Contain("piece"));
+        }
+
+        [Test]
+        public void PiecesWithoutMarkersAreLeftOutAndTheWindowsSettingsReachTheJob()
+        {
+            var q = Request("other_neutral", new MarkerSet(GridMarkers().Pairs.Take(56)));
+            q.Transfer.UnmatchedPieces = ExpressionBasis.Solve.UnmatchedPieceMotion.Follow;
+            var outcome = new TransferRunner().Run(q, CancellationToken.None);
+            Assert.That(outcome.Job.Pieces.Source.Select(p => p.InMap), Is.EqualTo(new[] { true, false, false }), "the eyes are left out");
+            Assert.That(outcome.Job.Pieces.TargetLine(q.Transfer.UnmatchedPieces), Does.Contain("following the nearest transferred surface rigidly 2"));
+            Assert.That(outcome.Result.FollowingPieceCount, Is.EqualTo(2));
+            Assert.That(TransferRunner.JobRequest(q).Correspondence.RequireAllPieces, Is.False);
+            q.RequireAllPieces = true;
+            Assert.That(TransferRunner.JobRequest(q).Correspondence.RequireAllPieces, Is.True);
         }
 
         [Test]
