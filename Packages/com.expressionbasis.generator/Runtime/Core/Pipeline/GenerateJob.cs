@@ -206,6 +206,9 @@ namespace ExpressionBasis.Pipeline
             r.Pieces = PieceSummary.Of(r.SourceNeutral, r.TargetPositions, r.TargetTriangles, r.TargetIsFile ? r.Target : null, r.Correspondence.Map);
             Log.WriteLine("  " + r.Pieces.SourceLine());
             Log.WriteLine("  " + r.Pieces.TargetLine(q.Transfer.UnmatchedPieces));
+            if (q.MapFile == null)
+                r.Warnings.AddRange(r.Pieces.SmallPiecesOnSkin(r.SourceNeutral, r.TargetTriangles, r.TargetPositions.Length,
+                                                               q.Markers ?? (q.MarkersFile != null ? MarkerSet.Read(q.MarkersFile) : null)));
         }
 
         /// <summary>The correspondence options of a request: its own, aligned as the transfer is.</summary>

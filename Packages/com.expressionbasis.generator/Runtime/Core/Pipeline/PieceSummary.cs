@@ -164,6 +164,53 @@ namespace ExpressionBasis.Pipeline
             return Ranges(all);
         }
 
+        /// <summary>A source piece this much smaller (by area) than another source piece marked onto
+        /// the same target piece is taken for a tooth, an eyeball or a lash clicked onto skin.</summary>
+        public const double SmallPieceShare = 0.1;
+
+        /// <summary>
+        /// One warning per target piece onto which markers put, besides a source piece, much smaller
+        /// source pieces (under <see cref="SmallPieceShare"/> of its area): teeth, eyeballs or lashes
+        /// clicked onto skin. The skin then takes their motion (the whole ICT head onto its face with
+        /// its teeth and lashes marked onto the nearest skin: 12–26% mean error instead of 0.1%).
+        /// </summary>
+        public List<string> SmallPiecesOnSkin(ObjMesh source, int[] targetTriangles, int targetVertexCount, MarkerSet markers)
+        {
+            var warnings = new List<string>();
+            if (markers == null) return warnings;
+            var sourcePiece = MeshAdjacency.Pieces(source.VertexCount, source.Triangles, null, out int sourceCount);
+            var targetPiece = MeshAdjacency.Pieces(targetVertexCount, targetTriangles, null, out _);
+            var area = new double[sourceCount];
+            for (int t = 0; t < source.TriangleCount; t++)
+            {
+                var a = source.Positions[source.Triangles[3 * t]];
+                area[sourcePiece[source.Triangles[3 * t]]] += 0.5 * Vec3.Cross(source.Positions[source.Triangles[3 * t + 1]] - a, source.Positions[source.Triangles[3 * t + 2]] - a).Length;
+            }
+            var onto = new Dictionary<int, SortedDictionary<int, List<int>>>(); // target piece → source piece → pairs (1-based)
+            for (int i = 0; i < markers.Pairs.Count; i++)
+            {
+                var m = markers.Pairs[i];
+                if ((uint)m.Source >= (uint)source.VertexCount || (uint)m.Target >= (uint)targetVertexCount) continue;
+                int sp = sourcePiece[m.Source], tp = targetPiece[m.Target];
+                if (sp < 0 || tp < 0) continue;
+                if (!onto.TryGetValue(tp, out var bySource)) onto[tp] = bySource = new SortedDictionary<int, List<int>>();
+                if (!bySource.TryGetValue(sp, out var pairs)) bySource[sp] = pairs = new List<int>();
+                pairs.Add(i + 1);
+            }
+            foreach (var kv in onto.OrderBy(kv => kv.Key))
+            {
+                int largest = kv.Value.Keys.OrderByDescending(k => area[k]).First();
+                var small = kv.Value.Keys.Where(k => area[k] < SmallPieceShare * area[largest]).ToList();
+                if (small.Count == 0) continue;
+                var pairs = small.SelectMany(k => kv.Value[k]).OrderBy(p => p).ToList();
+                string pairText = pairs.Count <= 6 ? string.Join(", ", pairs) : string.Join(", ", pairs.Take(5)) + $", … ({pairs.Count} pairs)";
+                warnings.Add($"markers put {small.Count} small source piece{(small.Count == 1 ? "" : "s")} ({Describe(small.Select(k => Source[k]).ToList())}; pair{(pairs.Count == 1 ? "" : "s")} {pairText}) " +
+                             $"onto the target piece (vertices {Target[kv.Key].Vertices}) that the source's (vertices {Source[largest].Vertices}) is marked onto: " +
+                             "a tooth, an eyeball or a lash clicked onto skin gives the skin its motion; mark only the skin, or mark such a piece onto the target's own counterpart");
+            }
+            return warnings;
+        }
+
         /// <summary>The report's "pieces": {"source": [...], "target": [...]}.</summary>
         public void Write(JsonWriter w, UnmatchedPieceMotion motion)
         {

@@ -134,6 +134,35 @@ namespace ExpressionBasis.Tests.CommandLineTests
         }
 
         [Test]
+        public void AnEyeClickedOntoSkinIsWarnedAbout()
+        {
+            using (var temp = new TempFolder())
+            {
+                var (source, shapes, target, markers) = Inputs(temp);
+                // Each source eye's pupil and back onto the target head's vertex nearest to it: skin.
+                var s = ObjMesh.Read(source);
+                var t = ObjMesh.Read(target);
+                var set = MarkerSet.Read(markers);
+                foreach (int v in new[] { 3010, 3155, 3156, 3301 })
+                {
+                    int nearest = Enumerable.Range(0, 2186).Where(u => set.Pairs.All(p => p.Target != u))
+                                            .OrderBy(u => (t.Positions[u] - s.Positions[v]).LengthSquared).First();
+                    set.Pairs.Add(new MarkerPair(v, nearest));
+                }
+                File.WriteAllText(markers, set.ToJson());
+                var report = temp.File("r.json");
+                var (code, _, error) = Run("generate", "--source-neutral", source, "--source-shapes", shapes, "--target-neutral", target,
+                                           "--markers", markers, "--out", temp.File("out"), "--report", report, "--quiet");
+                Assert.That(code, Is.EqualTo(ExitCode.Success), error);
+                const string warning = "markers put 2 small source pieces (2 pieces, vertices 3010–3301: eyes (eye); pairs 57, 58, 59, 60) " +
+                                       "onto the target piece (vertices 0–2185) that the source's (vertices 0–3009) is marked onto: " +
+                                       "a tooth, an eyeball or a lash clicked onto skin gives the skin its motion";
+                Assert.That(error, Does.Contain("warning: " + warning));
+                Assert.That(File.ReadAllText(report), Does.Contain(warning));
+            }
+        }
+
+        [Test]
         public void RequireAllPiecesRefusesAsBeforeWithTheOldMessage()
         {
             using (var temp = new TempFolder())
