@@ -24,8 +24,12 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <summary>Use markers with a residual above 10% of the target's diagonal (the command
         /// line's --accept-markers); they are refused otherwise.</summary>
         public bool AcceptMarkers;
-        /// <summary>Pinning, its tolerance, alignment and cores: the command line's options.</summary>
+                /// <summary>Pinning, its tolerance, alignment, cores and what the target's pieces without a
+        /// counterpart do: the command line's options.</summary>
         public TransferOptions Transfer = new TransferOptions();
+        /// <summary>The command line's --require-all-pieces: refuse a source piece that no marker
+        /// touches instead of leaving it out.</summary>
+        public bool RequireAllPieces;
         /// <summary>Where correspondences are kept between runs (the window's and batch mode's:
         /// the project's Library/ExpressionBasis/Maps); null computes every time.</summary>
         public CorrespondenceCache CorrespondenceCache;

@@ -68,6 +68,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 MarkersName = q.MarkersName,
                 AcceptMarkers = q.AcceptMarkers,
                 CorrespondenceCache = q.CorrespondenceCache,
+                Correspondence = new CorrespondenceOptions { RequireAllPieces = q.RequireAllPieces },
                 Transfer = q.Transfer,
             };
             r.ShapeFiles.AddRange(q.ShapeFiles);

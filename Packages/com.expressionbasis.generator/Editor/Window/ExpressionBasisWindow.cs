@@ -24,6 +24,8 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
         [SerializeField] bool acceptMarkers;
+        [SerializeField] bool requireAllPieces;
+        [SerializeField] bool followUnmatched;
         [SerializeField] bool writeObjs;
         [SerializeField] bool createPrefab = true;
         [SerializeField] bool addToScene = true;
@@ -90,6 +92,10 @@ namespace ExpressionBasis.Unity.EditorTools
             pinTolerance = EditorGUILayout.FloatField("Pin tolerance (× diagonal)", pinTolerance);
             EditorGUI.EndDisabledGroup();
             align = EditorGUILayout.Toggle("Align source to target", align);
+            // Off: source pieces (teeth, eyeballs, lashes) that no marker touches are left out of the transfer.
+            requireAllPieces = EditorGUILayout.Toggle("Require a marker on every source piece", requireAllPieces);
+            // The target's own teeth, eyeballs, lashes or hair cards: at the neutral, or moved rigidly with the face.
+            followUnmatched = EditorGUILayout.Toggle("Unmarked target pieces follow the face", followUnmatched);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             // "Assign" only for a renderer in a scene: changes to an imported model are not kept.
@@ -175,6 +181,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 PinTolerance = pinTolerance,
                 Align = align,
                 AcceptMarkers = acceptMarkers,
+                RequireAllPieces = requireAllPieces,
+                UnmatchedPieces = followUnmatched ? UnmatchedPieceMotion.Follow : UnmatchedPieceMotion.Stay,
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
                 AddToScene = addToScene,
@@ -224,7 +232,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 // Made through the AssetDatabase on this thread before the worker writes OBJs into it.
                 OutputFolder = plan != null ? s.OutputFolder : null,
                 AcceptMarkers = s.AcceptMarkers,
-                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, UnmatchedPieces = s.UnmatchedPieces },
+                RequireAllPieces = s.RequireAllPieces,
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
                 CorrespondenceCache = CorrespondenceCache.ForProject(),
@@ -271,7 +280,8 @@ namespace ExpressionBasis.Unity.EditorTools
             try
             {
                 var outcome = run.Finish();
-                _info = outcome.CorrespondenceNote;
+                _info = outcome.Job.Pieces == null ? outcome.CorrespondenceNote
+                    : outcome.CorrespondenceNote + "\n" + outcome.Job.Pieces.SourceLine() + "\n" + outcome.Job.Pieces.TargetLine(_running.UnmatchedPieces);
                 _warnings.AddRange(outcome.Job.Warnings);
                 var mesh = OutputWriter.BuildMesh(outcome, _resultNames, (_running.TargetName ?? "Target") + " Expression Basis", _targetMesh);
                 // A regeneration updates the existing asset in place; the preview shows the asset.

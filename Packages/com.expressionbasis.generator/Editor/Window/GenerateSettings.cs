@@ -27,6 +27,10 @@ namespace ExpressionBasis.Unity.EditorTools
         /// <summary>The command line's --accept-markers: use markers whose residual after their
         /// similarity alignment is above 10% of the target's diagonal (refused otherwise).</summary>
         public bool AcceptMarkers;
+        /// <summary>The command line's --require-all-pieces (off: source pieces without a marker are left out).</summary>
+        public bool RequireAllPieces;
+        /// <summary>The command line's --unmatched-pieces: the target's pieces without a counterpart stay or follow.</summary>
+        public ExpressionBasis.Solve.UnmatchedPieceMotion UnmatchedPieces = ExpressionBasis.Solve.UnmatchedPieceMotion.Stay;
         public bool WriteObjs;
         public bool CreatePrefab = true;
         public bool AddToScene = true;
