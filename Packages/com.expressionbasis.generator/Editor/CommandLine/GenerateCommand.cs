@@ -32,7 +32,7 @@ namespace ExpressionBasis.Pipeline
                 MarkersFile = o.MarkersPath,
                 AcceptMarkers = o.AcceptMarkers,
                 MapFile = o.MapPath,
-                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads },
+                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Locality = o.Locality, Threads = o.Threads },
             };
             q.ShapeFiles.AddRange(shapes);
             q.ShapeNames.AddRange(shapes.Select(ShapePaths.ShapeName));

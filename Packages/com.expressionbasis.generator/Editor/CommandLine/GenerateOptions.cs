@@ -13,6 +13,8 @@ namespace ExpressionBasis.Pipeline
         public bool Pin { get; set; } = true;
         public double PinTolerance { get; set; } = 1e-6;
         public bool Align { get; set; } = true;
+        /// <summary>Locality: each shape moves only where the template's moves (off: --no-locality).</summary>
+        public bool Locality { get; set; } = true;
         public string ReportPath { get; set; }
         /// <summary>A glTF 2.0 file with the target and one morph target per expression.</summary>
         public string GltfPath { get; set; }

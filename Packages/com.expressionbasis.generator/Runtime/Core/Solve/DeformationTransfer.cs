@@ -131,7 +131,23 @@ namespace ExpressionBasis.Solve
                     if (c >= 0) x[v] = new Vec3(columns[3 * e][c], columns[3 * e + 1][c], columns[3 * e + 2][c]);
                 }
                 result.Shapes[e] = x;
-                result.Statistics[e] = Measure(x, target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
+            });
+            Phase("assemble");
+
+            // ---- locality (issue 8): each shape moves only where the template's moves (Locality.cs) ----
+            if (options.Locality)
+            {
+                progress?.Invoke("locality", 0);
+                var locality = new Locality(target, input.TargetTriangles, source, shapes, vertices, align,
+                                            fixedVertices.Piece, fixedVertices.ComponentCount, options.LocalityStill, options.LocalityFull);
+                Parallel.For(0, shapeCount, parallel, e => locality.Apply(result.Shapes[e], e));
+                Phase("locality");
+            }
+            // ---- end locality ----
+
+            Parallel.For(0, shapeCount, parallel, e =>
+            {
+                result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });
             Phase("measure");
             return result;

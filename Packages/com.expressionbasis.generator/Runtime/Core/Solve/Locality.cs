@@ -1,0 +1,240 @@
+using System;
+using System.Collections.Generic;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>
+    /// Locality (issue 8): each output shape moves only where the template's (source's) shape
+    /// moves. The least-squares solve spreads the gradient residual over the whole target, so a
+    /// shape that moves the eyelid also moves the nose tip and the mouth corners a little, and a
+    /// target with few fixed vertices (a face mask: no vertex that no shape moves) drifts as a
+    /// whole with every shape.
+    ///
+    /// A post-solve per shape, with the one factorization untouched (the matrix is the same for
+    /// every shape; nothing is re-solved):
+    /// 1. The template's motion at each target vertex, t(v): the source displacement interpolated
+    ///    at the vertex's corresponding source point (<see cref="VertexCorrespondence"/>; the
+    ///    identity for the same topology), in the target's frame (the alignment's rotation and
+    ///    scale). r(v) = |t(v)| / max |t| is how much the template moves there, relative to the
+    ///    shape's largest motion.
+    /// 2. A falloff weight w(v) = smoothstep(<see cref="TransferOptions.LocalityStill"/>,
+    ///    <see cref="TransferOptions.LocalityFull"/>, r(v)): 0 where the template is still, 1 where
+    ///    it clearly moves, C¹ in between.
+    /// 3. Drift: gradients fix a piece up to a translation, and a piece anchored at one vertex (a
+    ///    face mask) takes its translation from that vertex alone, and the residual of the moving
+    ///    region turns the rest about it. Per piece, the rigid motion Q (Kabsch) that best takes the
+    ///    solved positions onto the wanted ones (neutral + t) over the still region, weights
+    ///    (1 − w)·area, is applied to the whole piece. Its translation is exactly the choice of the
+    ///    anchor's position for that shape (the solution is linear in it, and a translation is the
+    ///    operator's null space): a correction through the one factorization at no cost; its rotation
+    ///    changes no shape. The rotation is left out (the identity) where the still region is too
+    ///    thin to fix one.
+    /// 4. The output displacement is w·(Q x − x₀) + (1 − w)·t: the solve where the template moves,
+    ///    the template's own (sub-tolerance) motion where it does not. Where the target is the
+    ///    source (or a subdivision of it) the solve is t, Q is the identity and the output is unchanged.
+    /// What this does not remove: on a mask the moving region's non-rigid difference from the same
+    /// region of a whole head (the cut boundary is free in the least squares); measured on the sample
+    /// 2–5% of the largest displacement, mean (3–8% without locality).
+    /// Vertices without a corresponding source point keep the solve's displacement (moved by Q).
+    /// </summary>
+    public sealed class Locality
+    {
+        readonly Vec3[] _target;
+        readonly Vec3[] _source;
+        readonly IReadOnlyList<Vec3[]> _shapes;
+        readonly VertexCorrespondence _vertices;
+        readonly SimilarityTransform _align;
+        readonly int[] _piece;
+        readonly int _pieces;
+        readonly double[] _area;
+        readonly double _still, _full;
+
+        public Locality(Vec3[] target, int[] targetTriangles, Vec3[] source, IReadOnlyList<Vec3[]> shapes,
+                        VertexCorrespondence vertices, SimilarityTransform align, int[] piece, int pieces,
+                        double still, double full)
+        {
+            _target = target;
+            _source = source;
+            _shapes = shapes;
+            _vertices = vertices;
+            _align = align ?? SimilarityTransform.Identity;
+            _piece = piece;
+            _pieces = pieces;
+            _area = VertexAreas(target, targetTriangles);
+            _still = still;
+            _full = Math.Max(full, still);
+        }
+
+        /// <summary>The template's motion at every target vertex for shape <paramref name="e"/>,
+        /// in the target's frame (zero where a vertex has no corresponding source point).</summary>
+        public Vec3[] TemplateMotion(int e) => TemplateMotion(_vertices, _source, _shapes[e], _align);
+
+        public static Vec3[] TemplateMotion(VertexCorrespondence vertices, Vec3[] source, Vec3[] shape, SimilarityTransform align)
+        {
+            var t = new Vec3[vertices.TargetVertexCount];
+            for (int v = 0; v < t.Length; v++)
+                t[v] = align.ApplyToVector(vertices.Sample(v, s => shape[s] - source[s]));
+            return t;
+        }
+
+        /// <summary>smoothstep(still, full, r): 0 at or below <paramref name="still"/>, 1 at or above <paramref name="full"/>.</summary>
+        public static double Weight(double r, double still, double full)
+        {
+            if (r <= still) return 0;
+            if (r >= full) return 1;
+            double s = (r - still) / (full - still);
+            return s * s * (3 - 2 * s);
+        }
+
+        /// <summary>Applies locality in place to one shape's solved positions <paramref name="x"/>.</summary>
+        public void Apply(Vec3[] x, int e)
+        {
+            int n = _target.Length;
+            var t = TemplateMotion(e);
+            double max = 0;
+            for (int v = 0; v < n; v++) max = Math.Max(max, t[v].Length);
+            var w = new double[n];
+            for (int v = 0; v < n; v++)
+                w[v] = _vertices.Start[v + 1] == _vertices.Start[v] ? 1 : max > 0 ? Weight(t[v].Length / max, _still, _full) : 0;
+
+            // Per piece: the rigid motion that best takes the solved positions onto the wanted
+            // ones (neutral + t) over the still region, weights (1 − w)·area.
+            var moved = new Vec3[_pieces];
+            var wanted = new Vec3[_pieces];
+            var mass = new double[_pieces];
+            for (int v = 0; v < n; v++)
+            {
+                int r = _piece[v];
+                if (r < 0 || _vertices.Start[v + 1] == _vertices.Start[v]) continue;
+                double a = (1 - w[v]) * _area[v];
+                if (!(a > 0)) continue;
+                moved[r] += a * x[v];
+                wanted[r] += a * (_target[v] + t[v]);
+                mass[r] += a;
+            }
+            var cov = new Mat3[_pieces];
+            var spread = new Mat3[_pieces];
+            for (int r = 0; r < _pieces; r++)
+                if (mass[r] > 0) { moved[r] /= mass[r]; wanted[r] /= mass[r]; }
+            for (int v = 0; v < n; v++)
+            {
+                int r = _piece[v];
+                if (r < 0 || !(mass[r] > 0) || _vertices.Start[v + 1] == _vertices.Start[v]) continue;
+                double a = (1 - w[v]) * _area[v];
+                if (!(a > 0)) continue;
+                var q = x[v] - moved[r];
+                cov[r] += a * Mat3.Outer(_target[v] + t[v] - wanted[r], q);
+                spread[r] += a * Mat3.Outer(q, q);
+            }
+            var rotation = new Mat3[_pieces];
+            for (int r = 0; r < _pieces; r++)
+                rotation[r] = BestRotation(cov[r], spread[r]);
+
+            for (int v = 0; v < n; v++)
+            {
+                int r = _piece[v];
+                var p = x[v];
+                if (r >= 0 && mass[r] > 0) p = rotation[r] * (p - moved[r]) + wanted[r];
+                var d = p - _target[v];
+                x[v] = _target[v] + w[v] * d + (1 - w[v]) * t[v];
+            }
+        }
+
+        /// <summary>The rotation R maximising tr(R ᵀ C) (Kabsch); the identity where the still region
+        /// is too thin to fix one (its spread's second principal value under 1e-6 of the first).</summary>
+        static Mat3 BestRotation(Mat3 cov, Mat3 spread)
+        {
+            var s = MathNet.Numerics.LinearAlgebra.Matrix<double>.Build.Dense(3, 3, (i, j) => spread[i, j]);
+            var ev = s.Evd().EigenValues;
+            double l0 = Math.Max(Math.Max(ev[0].Real, ev[1].Real), ev[2].Real);
+            double l1 = ev[0].Real + ev[1].Real + ev[2].Real - l0 - Math.Min(Math.Min(ev[0].Real, ev[1].Real), ev[2].Real);
+            if (!(l0 > 0) || l1 < 1e-6 * l0) return Mat3.Identity;
+            var c = MathNet.Numerics.LinearAlgebra.Matrix<double>.Build.Dense(3, 3, (i, j) => cov[i, j]);
+            var svd = c.Svd(true);
+            var sign = MathNet.Numerics.LinearAlgebra.Matrix<double>.Build.DenseIdentity(3);
+            if ((svd.U * svd.VT).Determinant() < 0) sign[2, 2] = -1;
+            var rm = svd.U * sign * svd.VT;
+            return new Mat3(rm[0, 0], rm[0, 1], rm[0, 2], rm[1, 0], rm[1, 1], rm[1, 2], rm[2, 0], rm[2, 1], rm[2, 2]);
+        }
+
+        /// <summary>A third of the area of the triangles around each vertex.</summary>
+        public static double[] VertexAreas(Vec3[] p, int[] triangles)
+        {
+            var area = new double[p.Length];
+            for (int i = 0; i + 2 < triangles.Length; i += 3)
+            {
+                int a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
+                double third = Vec3.Cross(p[b] - p[a], p[c] - p[a]).Length / 6;
+                if (!(third > 0) || double.IsInfinity(third)) continue;
+                area[a] += third;
+                area[b] += third;
+                area[c] += third;
+            }
+            return area;
+        }
+    }
+
+    /// <summary>The locality figures of one shape (issue 8), as the tests and the report measure them.</summary>
+    public sealed class LocalityFigures
+    {
+        /// <summary>Share of the target's area (vertex areas) moving by more than
+        /// <see cref="LocalityMeasure.MovingShare"/> of the output's largest displacement.</summary>
+        public double MovingShare { get; set; }
+        /// <summary>The same share of the target's area for the template's motion read at each
+        /// target vertex: what the output should match.</summary>
+        public double TemplateMovingShare { get; set; }
+        /// <summary>Largest output displacement where the template is still (its motion at most
+        /// <see cref="LocalityMeasure.StillShare"/> of its largest), over the output's largest.</summary>
+        public double StillRegionMax { get; set; }
+        public double Ratio => TemplateMovingShare > 0 ? MovingShare / TemplateMovingShare : MovingShare > 0 ? double.PositiveInfinity : 1;
+    }
+
+    public static class LocalityMeasure
+    {
+        /// <summary>Threshold of "moving", relative to the shape's largest displacement.</summary>
+        public const double MovingShare = 0.05;
+        /// <summary>Threshold of the template's still region, relative to its largest motion.</summary>
+        public const double StillShare = 0.01;
+
+        /// <summary>Share of the area (<paramref name="area"/> per vertex) whose displacement exceeds
+        /// <paramref name="threshold"/> of the largest.</summary>
+        public static double Share(Vec3[] displacement, double[] area, double threshold = MovingShare)
+        {
+            double max = 0;
+            foreach (var d in displacement) max = Math.Max(max, d.Length);
+            double moving = 0, total = 0;
+            for (int v = 0; v < displacement.Length; v++)
+            {
+                total += area[v];
+                if (max > 0 && displacement[v].Length > threshold * max) moving += area[v];
+            }
+            return total > 0 ? moving / total : 0;
+        }
+
+        /// <summary>The figures of one output shape <paramref name="x"/> on <paramref name="target"/>,
+        /// against the template's motion <paramref name="template"/> read at each target vertex.</summary>
+        public static LocalityFigures Measure(Vec3[] x, Vec3[] target, int[] targetTriangles, Vec3[] template)
+        {
+            var area = Locality.VertexAreas(target, targetTriangles);
+            var d = new Vec3[x.Length];
+            for (int v = 0; v < x.Length; v++) d[v] = x[v] - target[v];
+            double max = 0, templateMax = 0;
+            for (int v = 0; v < x.Length; v++)
+            {
+                max = Math.Max(max, d[v].Length);
+                templateMax = Math.Max(templateMax, template[v].Length);
+            }
+            double still = 0;
+            for (int v = 0; v < x.Length; v++)
+                if (template[v].Length <= StillShare * templateMax) still = Math.Max(still, d[v].Length);
+            return new LocalityFigures
+            {
+                MovingShare = Share(d, area),
+                TemplateMovingShare = Share(template, area),
+                StillRegionMax = max > 0 ? still / max : 0,
+            };
+        }
+    }
+}

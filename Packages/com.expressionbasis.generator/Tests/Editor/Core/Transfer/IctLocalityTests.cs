@@ -1,0 +1,93 @@
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.IO;
+using System.Linq;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using ExpressionBasis.Meshes;
+using ExpressionBasis.Samples;
+using ExpressionBasis.Solve;
+using NUnit.Framework;
+
+namespace ExpressionBasis.Tests.Transfer
+{
+    /// <summary>Issue 8's locality bounds (<see cref="LocalityTests"/>) on the ICT face onto a
+    /// re-tessellated copy of itself and of an identity mix (identity000–009), with the 68
+    /// landmarks as markers. Skipped where ../shared/data is absent.</summary>
+    [Category("ICT")]
+    public class IctLocalityTests
+    {
+        /// <summary>Every expression of the kit (57): with all of them the face piece has almost no
+        /// vertex that no shape moves, as a face mask.</summary>
+        static string[] Names(string ict) => Directory.GetFiles(ict, "*.obj").Select(Path.GetFileNameWithoutExtension)
+            .Where(n => n != "generic_neutral_mesh" && !n.StartsWith("identity")).OrderBy(n => n, System.StringComparer.Ordinal).ToArray();
+
+        [Test]
+        public void RetessellatedFaceMovesOnlyWhereTheTemplateMoves() => Check(identityMix: false);
+
+        [Test]
+        public void RetessellatedIdentityMixMovesOnlyWhereTheTemplateMoves() => Check(identityMix: true);
+
+        /// <summary>The whole ICT head (17 parts, 56 pieces) onto the identity mix, same topology,
+        /// all 57 expressions: the bounds, and the time locality adds to the transfer.</summary>
+        [Test]
+        public void IdentityMixHeadMovesOnlyWhereTheTemplateMoves()
+        {
+            var ict = SharedData.IctOrIgnore();
+            var full = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var names = Names(ict);
+            var shapes = names.Select(n => ObjMesh.Read(Path.Combine(ict, n + ".obj"), keepLayout: false).Positions).ToList();
+            var target = IctTarget.Build(ict).Positions;
+            var input = new TransferInput
+            {
+                SourceNeutral = full.Positions, SourceTriangles = full.Triangles, SourceShapes = shapes,
+                TargetNeutral = target, TargetTriangles = full.Triangles,
+            };
+            var identity = VertexCorrespondence.Identity(target.Length);
+            var before = DeformationTransfer.Run(input, new TransferOptions { Locality = false });
+            TestContext.WriteLine($"{names.Length} shapes; {before.PinnedCount} of {target.Length} vertices pinned, {before.AnchorCount} anchors");
+            LocalityTests.Figures(before, target, full.Triangles, full.Positions, shapes, identity, before.Alignment, names, "off");
+            var after = DeformationTransfer.Run(input, new TransferOptions { Locality = true });
+            var figures = LocalityTests.Figures(after, target, full.Triangles, full.Positions, shapes, identity, after.Alignment, names, "on ");
+            foreach (var run in new[] { before, after })
+                TestContext.WriteLine(string.Join(", ", run.Timings.Select(t => $"{t.Key} {t.Value:F3} s")) + $"; total {run.Timings.Sum(t => t.Value):F2} s");
+            double locality = after.Timings.Where(t => t.Key == "locality").Sum(t => t.Value);
+            TestContext.WriteLine($"locality {locality:F3} s = {100 * locality / before.Timings.Sum(t => t.Value):F1}% of the transfer without it");
+            LocalityTests.AssertBounds(figures, names);
+        }
+
+        static void Check(bool identityMix)
+        {
+            var ict = SharedData.IctOrIgnore();
+            var full = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var face = IctFace.Extract(full, "face");
+            var names = Names(ict);
+            var shapes = names.Select(n => IctFace.ExtractPositions(ObjMesh.Read(Path.Combine(ict, n + ".obj"), keepLayout: false).Positions)).ToList();
+            var targetFace = identityMix ? IctFace.Extract(IctTarget.Build(ict), "mix") : face;
+            var retessellated = IctFace.Retessellate(targetFace, 7, out var permutation);
+            var target = retessellated.Positions;
+            var markers = IctFace.Landmarks(ict, permutation);
+            var c = MeshCorrespondence.Compute(face.Positions, face.Triangles, target, retessellated.Triangles, markers, "landmarks");
+            var input = new TransferInput
+            {
+                SourceNeutral = face.Positions, SourceTriangles = face.Triangles, SourceShapes = shapes,
+                TargetNeutral = target, TargetTriangles = retessellated.Triangles,
+            }.Through(c);
+            var before = DeformationTransfer.Run(input, new TransferOptions { Locality = false });
+            TestContext.WriteLine($"{names.Length} shapes; {before.PinnedCount} of {target.Length} vertices pinned, {before.AnchorCount} anchors");
+            LocalityTests.Figures(before, target, retessellated.Triangles, face.Positions, shapes, c.Vertices, c.Alignment, names, "off");
+            var clock = Stopwatch.StartNew();
+            var after = DeformationTransfer.Run(input, new TransferOptions { Locality = true });
+            double seconds = clock.Elapsed.TotalSeconds;
+            var figures = LocalityTests.Figures(after, target, retessellated.Triangles, face.Positions, shapes, c.Vertices, c.Alignment, names, "on ");
+            // The template's own share, on its own mesh (the reference above reads it at the target's vertices).
+            var sourceArea = Locality.VertexAreas(face.Positions, face.Triangles);
+            for (int e = 0; e < shapes.Count; e++)
+                TestContext.WriteLine($"{names[e],-16} template's share on the template {100 * LocalityMeasure.Share(shapes[e].Select((p, v) => p - face.Positions[v]).ToArray(), sourceArea):F2}%");
+            double locality = after.Timings.Where(t => t.Key == "locality").Sum(t => t.Value);
+            TestContext.WriteLine($"transfer {seconds:F2} s, of which locality {locality:F3} s ({100 * locality / seconds:F1}%)");
+            LocalityTests.AssertBounds(figures, names);
+            for (int e = 0; e < shapes.Count; e++) MeshAssert.AllFinite(after.Shapes[e], names[e]);
+        }
+    }
+}
