@@ -138,8 +138,12 @@ namespace ExpressionBasis.Solve
             if (options.Locality)
             {
                 progress?.Invoke("locality", 0);
+                var pinned = new bool[nT];
+                for (int v = 0; v < nT; v++) pinned[v] = fixedVertices.Kind[v] == FixedKind.Pinned;
                 var locality = new Locality(target, input.TargetTriangles, source, shapes, vertices, align,
-                                            fixedVertices.Piece, fixedVertices.ComponentCount, options.LocalityStill, options.LocalityFull);
+                                            fixedVertices.Piece, fixedVertices.ComponentCount, pinned,
+                                            alignedSource, input.DeformedSource ?? target, input.SourceTriangles, map, weight,
+                                            options.LocalityStill, options.LocalityFull);
                 Parallel.For(0, shapeCount, parallel, e => locality.Apply(result.Shapes[e], e));
                 Phase("locality");
             }

@@ -17,7 +17,7 @@ namespace ExpressionBasis.Solve
     /// 1. The template's motion at each target vertex, t(v): the source displacement interpolated
     ///    at the vertex's corresponding source point (<see cref="VertexCorrespondence"/>; the
     ///    identity for the same topology), in the target's frame (the alignment's rotation and
-    ///    scale). r(v) = |t(v)| / max |t| is how much the template moves there, relative to the
+    ///    scale), times the piece's source-to-target deformation F as the anchors move. r(v) = |t(v)| / max |t| is how much the template moves there, relative to the
     ///    shape's largest motion.
     /// 2. A falloff weight w(v) = smoothstep(<see cref="TransferOptions.LocalityStill"/>,
     ///    <see cref="TransferOptions.LocalityFull"/>, r(v)): 0 where the template is still, 1 where
@@ -37,7 +37,8 @@ namespace ExpressionBasis.Solve
     /// What this does not remove: on a mask the moving region's non-rigid difference from the same
     /// region of a whole head (the cut boundary is free in the least squares); measured on the sample
     /// 2–5% of the largest displacement, mean (3–8% without locality).
-    /// Vertices without a corresponding source point keep the solve's displacement (moved by Q).
+    /// Vertices without a corresponding source point keep the solve's displacement (moved by Q);
+    /// pinned vertices stay exactly at the target neutral.
     /// </summary>
     public sealed class Locality
     {
@@ -51,8 +52,18 @@ namespace ExpressionBasis.Solve
         readonly double[] _area;
         readonly double _still, _full;
 
+        readonly bool[] _pinned;
+        readonly Mat3[] _deformation;
+
+        /// <param name="piece">Each target vertex's piece (−1: isolated), as <see cref="FixedVertices.Piece"/>.</param>
+        /// <param name="pinned">Vertices held at the target neutral (pinning): left exactly there.</param>
+        /// <param name="alignedSource">The source neutral in the target's frame; with
+        /// <paramref name="deformedSource"/>, <paramref name="map"/> and <paramref name="weight"/> it gives each
+        /// piece's deformation F from the source to the target, which scales the template's motion
+        /// as it scales the anchors' (a target twice the size moves twice as far).</param>
         public Locality(Vec3[] target, int[] targetTriangles, Vec3[] source, IReadOnlyList<Vec3[]> shapes,
-                        VertexCorrespondence vertices, SimilarityTransform align, int[] piece, int pieces,
+                        VertexCorrespondence vertices, SimilarityTransform align, int[] piece, int pieces, bool[] pinned,
+                        Vec3[] alignedSource, Vec3[] deformedSource, int[] sourceTriangles, TriangleMap map, double[] weight,
                         double still, double full)
         {
             _target = target;
@@ -62,9 +73,42 @@ namespace ExpressionBasis.Solve
             _align = align ?? SimilarityTransform.Identity;
             _piece = piece;
             _pieces = pieces;
+            _pinned = pinned;
             _area = VertexAreas(target, targetTriangles);
             _still = still;
             _full = Math.Max(full, still);
+            _deformation = PieceDeformations(piece, pieces, targetTriangles, alignedSource, deformedSource, sourceTriangles, map, weight);
+        }
+
+        /// <summary>
+        /// Per piece (index <paramref name="pieces"/>: all of them, for isolated vertices), the
+        /// linear map F that best takes the aligned source onto the target over the piece's pairs,
+        /// F = (Σ w V′ Vᵀ)(Σ w V Vᵀ)⁻¹ in the frames of equation (1): the fit the anchors move by
+        /// (DeformationTransfer.LocalDeformations), per piece.
+        /// </summary>
+        static Mat3[] PieceDeformations(int[] piece, int pieces, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
+                                        int[] sourceTriangles, TriangleMap map, double[] weight)
+        {
+            var cross = new Mat3[pieces + 1];
+            var gram = new Mat3[pieces + 1];
+            for (int p = 0; p < map.Count; p++)
+            {
+                double w = weight[p];
+                if (!(w > 0)) continue;
+                int s = map.Source[p];
+                int r = piece[targetTriangles[3 * map.Target[p]]];
+                var v = Gradients.SourceGradient.Frame(alignedSource, sourceTriangles, s);
+                var vt = v.Transpose();
+                var c = w * (Gradients.SourceGradient.Frame(deformedSource, sourceTriangles, s) * vt);
+                var g = w * (v * vt);
+                if (r >= 0) { cross[r] += c; gram[r] += g; }
+                cross[pieces] += c;
+                gram[pieces] += g;
+            }
+            var f = new Mat3[pieces + 1];
+            for (int r = 0; r <= pieces; r++)
+                f[r] = gram[r].TryInvert(out var inv) ? cross[r] * inv : Mat3.Identity;
+            return f;
         }
 
         /// <summary>The template's motion at every target vertex for shape <paramref name="e"/>,
@@ -74,8 +118,15 @@ namespace ExpressionBasis.Solve
         public static Vec3[] TemplateMotion(VertexCorrespondence vertices, Vec3[] source, Vec3[] shape, SimilarityTransform align)
         {
             var t = new Vec3[vertices.TargetVertexCount];
+            var start = vertices.Start;
+            var sv = vertices.SourceVertex;
+            var sw = vertices.Weight;
             for (int v = 0; v < t.Length; v++)
-                t[v] = align.ApplyToVector(vertices.Sample(v, s => shape[s] - source[s]));
+            {
+                var sum = Vec3.Zero;
+                for (int k = start[v]; k < start[v + 1]; k++) sum += sw[k] * (shape[sv[k]] - source[sv[k]]);
+                t[v] = align.ApplyToVector(sum);
+            }
             return t;
         }
 
@@ -93,6 +144,7 @@ namespace ExpressionBasis.Solve
         {
             int n = _target.Length;
             var t = TemplateMotion(e);
+            for (int v = 0; v < n; v++) t[v] = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * t[v];
             double max = 0;
             for (int v = 0; v < n; v++) max = Math.Max(max, t[v].Length);
             var w = new double[n];
@@ -128,12 +180,17 @@ namespace ExpressionBasis.Solve
                 cov[r] += a * Mat3.Outer(_target[v] + t[v] - wanted[r], q);
                 spread[r] += a * Mat3.Outer(q, q);
             }
+            // A piece that is still throughout (w = 0: the output is t whatever Q) needs no fit.
+            var moving = new bool[_pieces];
+            for (int v = 0; v < n; v++)
+                if (_piece[v] >= 0 && w[v] > 0) moving[_piece[v]] = true;
             var rotation = new Mat3[_pieces];
             for (int r = 0; r < _pieces; r++)
-                rotation[r] = BestRotation(cov[r], spread[r]);
+                rotation[r] = moving[r] && mass[r] > 0 ? BestRotation(cov[r], spread[r]) : Mat3.Identity;
 
             for (int v = 0; v < n; v++)
             {
+                if (_pinned[v]) continue; // held at the target neutral, exactly
                 int r = _piece[v];
                 var p = x[v];
                 if (r >= 0 && mass[r] > 0) p = rotation[r] * (p - moved[r]) + wanted[r];
@@ -142,21 +199,87 @@ namespace ExpressionBasis.Solve
             }
         }
 
-        /// <summary>The rotation R maximising tr(R ᵀ C) (Kabsch); the identity where the still region
-        /// is too thin to fix one (its spread's second principal value under 1e-6 of the first).</summary>
-        static Mat3 BestRotation(Mat3 cov, Mat3 spread)
+        /// <summary>
+        /// The rotation R maximising tr(Rᵀ C), C = Σ a p qᵀ (wanted p, solved q, both about their
+        /// centroids): the best rotation taking q onto p (Horn's quaternion method: the eigenvector of
+        /// the largest eigenvalue of a symmetric 4×4, by Jacobi). The identity where the still region
+        /// is too thin to fix one: the sum of the principal 2×2 minors of its spread S = Σ a q qᵀ
+        /// (about λ₁λ₂, the two largest principal values) under 1e-6 of tr(S)².
+        /// </summary>
+        public static Mat3 BestRotation(Mat3 cov, Mat3 spread)
         {
-            var s = MathNet.Numerics.LinearAlgebra.Matrix<double>.Build.Dense(3, 3, (i, j) => spread[i, j]);
-            var ev = s.Evd().EigenValues;
-            double l0 = Math.Max(Math.Max(ev[0].Real, ev[1].Real), ev[2].Real);
-            double l1 = ev[0].Real + ev[1].Real + ev[2].Real - l0 - Math.Min(Math.Min(ev[0].Real, ev[1].Real), ev[2].Real);
-            if (!(l0 > 0) || l1 < 1e-6 * l0) return Mat3.Identity;
-            var c = MathNet.Numerics.LinearAlgebra.Matrix<double>.Build.Dense(3, 3, (i, j) => cov[i, j]);
-            var svd = c.Svd(true);
-            var sign = MathNet.Numerics.LinearAlgebra.Matrix<double>.Build.DenseIdentity(3);
-            if ((svd.U * svd.VT).Determinant() < 0) sign[2, 2] = -1;
-            var rm = svd.U * sign * svd.VT;
-            return new Mat3(rm[0, 0], rm[0, 1], rm[0, 2], rm[1, 0], rm[1, 1], rm[1, 2], rm[2, 0], rm[2, 1], rm[2, 2]);
+            double tr = spread[0, 0] + spread[1, 1] + spread[2, 2];
+            double minors = spread[0, 0] * spread[1, 1] - spread[0, 1] * spread[1, 0]
+                          + spread[0, 0] * spread[2, 2] - spread[0, 2] * spread[2, 0]
+                          + spread[1, 1] * spread[2, 2] - spread[1, 2] * spread[2, 1];
+            if (!(tr > 0) || minors < 1e-6 * tr * tr) return Mat3.Identity;
+            // S_ab = Σ q_a p_b = C[b, a].
+            double sxx = cov[0, 0], sxy = cov[1, 0], sxz = cov[2, 0];
+            double syx = cov[0, 1], syy = cov[1, 1], syz = cov[2, 1];
+            double szx = cov[0, 2], szy = cov[1, 2], szz = cov[2, 2];
+            var n = new double[4, 4]
+            {
+                { sxx + syy + szz, syz - szy, szx - sxz, sxy - syx },
+                { syz - szy, sxx - syy - szz, sxy + syx, szx + sxz },
+                { szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy },
+                { sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz },
+            };
+            var q = LargestEigenvector4(n);
+            double w = q[0], x = q[1], y = q[2], z = q[3];
+            double norm = Math.Sqrt(w * w + x * x + y * y + z * z);
+            if (!(norm > 0)) return Mat3.Identity;
+            w /= norm; x /= norm; y /= norm; z /= norm;
+            return new Mat3(
+                1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w),
+                2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w),
+                2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y));
+        }
+
+        /// <summary>Cyclic Jacobi on a symmetric 4×4 (overwritten): the eigenvector of the largest eigenvalue.</summary>
+        static double[] LargestEigenvector4(double[,] a)
+        {
+            var v = new double[4, 4];
+            for (int i = 0; i < 4; i++) v[i, i] = 1;
+            for (int sweep = 0; sweep < 50; sweep++)
+            {
+                double off = 0, diag = 0;
+                for (int i = 0; i < 4; i++)
+                {
+                    diag += a[i, i] * a[i, i];
+                    for (int j = i + 1; j < 4; j++) off += a[i, j] * a[i, j];
+                }
+                if (off <= 1e-30 * diag || off == 0) break;
+                for (int p = 0; p < 3; p++)
+                    for (int r = p + 1; r < 4; r++)
+                    {
+                        if (a[p, r] == 0) continue;
+                        double theta = (a[r, r] - a[p, p]) / (2 * a[p, r]);
+                        double t = Math.Sign(theta) / (Math.Abs(theta) + Math.Sqrt(theta * theta + 1));
+                        if (theta == 0) t = 1;
+                        double c = 1 / Math.Sqrt(t * t + 1), s = t * c;
+                        for (int k = 0; k < 4; k++)
+                        {
+                            double akp = a[k, p], akr = a[k, r];
+                            a[k, p] = c * akp - s * akr;
+                            a[k, r] = s * akp + c * akr;
+                        }
+                        for (int k = 0; k < 4; k++)
+                        {
+                            double apk = a[p, k], ark = a[r, k];
+                            a[p, k] = c * apk - s * ark;
+                            a[r, k] = s * apk + c * ark;
+                        }
+                        for (int k = 0; k < 4; k++)
+                        {
+                            double vkp = v[k, p], vkr = v[k, r];
+                            v[k, p] = c * vkp - s * vkr;
+                            v[k, r] = s * vkp + c * vkr;
+                        }
+                    }
+            }
+            int best = 0;
+            for (int i = 1; i < 4; i++) if (a[i, i] > a[best, best]) best = i;
+            return new[] { v[0, best], v[1, best], v[2, best], v[3, best] };
         }
 
         /// <summary>A third of the area of the triangles around each vertex.</summary>

@@ -51,9 +51,80 @@ namespace ExpressionBasis.Tests.Transfer
             var figures = LocalityTests.Figures(after, target, full.Triangles, full.Positions, shapes, identity, after.Alignment, names, "on ");
             foreach (var run in new[] { before, after })
                 TestContext.WriteLine(string.Join(", ", run.Timings.Select(t => $"{t.Key} {t.Value:F3} s")) + $"; total {run.Timings.Sum(t => t.Value):F2} s");
-            double locality = after.Timings.Where(t => t.Key == "locality").Sum(t => t.Value);
-            TestContext.WriteLine($"locality {locality:F3} s = {100 * locality / before.Timings.Sum(t => t.Value):F1}% of the transfer without it");
+            // The time locality adds, against the transfer without it: the best of three runs each
+            // (the cores are shared), measured on the same machine in the same test.
+            double withOut = double.MaxValue, with = double.MaxValue, locality = double.MaxValue;
+            for (int i = 0; i < 3; i++)
+            {
+                var off = DeformationTransfer.Run(input, new TransferOptions { Locality = false });
+                var on = DeformationTransfer.Run(input, new TransferOptions { Locality = true });
+                withOut = System.Math.Min(withOut, off.Timings.Sum(t => t.Value));
+                with = System.Math.Min(with, on.Timings.Sum(t => t.Value));
+                locality = System.Math.Min(locality, on.Timings.Where(t => t.Key == "locality").Sum(t => t.Value));
+            }
+            TestContext.WriteLine($"transfer (best of 3) {withOut:F2} s without locality, {with:F2} s with; the locality phase {locality:F3} s = {100 * locality / withOut:F1}% of the transfer without it");
             LocalityTests.AssertBounds(figures, names);
+        }
+
+        /// <summary>
+        /// The ICT face piece alone (a face mask: with all 57 expressions no vertex of it is still,
+        /// so nothing holds it but one anchor) onto the identity mix's face, same topology: the
+        /// bounds, and its moving region against the same vertices of the whole head's transfer
+        /// (which pins its still back), with locality off and on.
+        /// </summary>
+        [Test]
+        public void FaceMaskOfTheIdentityMixDoesNotDrift()
+        {
+            var ict = SharedData.IctOrIgnore();
+            var full = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var face = IctFace.Extract(full, "face");
+            var names = Names(ict);
+            var shapes = names.Select(n => ObjMesh.Read(Path.Combine(ict, n + ".obj"), keepLayout: false).Positions).ToList();
+            var faceShapes = shapes.Select(IctFace.ExtractPositions).ToList();
+            var mix = IctTarget.Build(ict).Positions;
+            var target = IctFace.ExtractPositions(mix);
+            var input = new TransferInput
+            {
+                SourceNeutral = face.Positions, SourceTriangles = face.Triangles, SourceShapes = faceShapes,
+                TargetNeutral = target, TargetTriangles = face.Triangles,
+            };
+            var identity = VertexCorrespondence.Identity(target.Length);
+            var before = DeformationTransfer.Run(input, new TransferOptions { Locality = false });
+            TestContext.WriteLine($"face mask: {before.PinnedCount} of {target.Length} vertices pinned, {before.AnchorCount} anchors");
+            LocalityTests.Figures(before, target, face.Triangles, face.Positions, faceShapes, identity, before.Alignment, names, "off");
+            var after = DeformationTransfer.Run(input, new TransferOptions { Locality = true });
+            var figures = LocalityTests.Figures(after, target, face.Triangles, face.Positions, faceShapes, identity, after.Alignment, names, "on ");
+            LocalityTests.AssertBounds(figures, names);
+
+            var whole = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = full.Positions, SourceTriangles = full.Triangles, SourceShapes = shapes,
+                TargetNeutral = mix, TargetTriangles = full.Triangles,
+            }, new TransferOptions { Locality = true });
+            double worstOff = 0, worstOn = 0, sumOff = 0, sumOn = 0;
+            for (int e = 0; e < names.Length; e++)
+            {
+                var reference = whole.Shapes[e];
+                double largest = Enumerable.Range(0, target.Length).Max(v => (reference[v] - mix[v]).Length);
+                double off = 0, on = 0;
+                int count = 0;
+                for (int v = 0; v < target.Length; v++)
+                {
+                    if ((reference[v] - mix[v]).Length < LocalityMeasure.MovingShare * largest) continue;
+                    off += (before.Shapes[e][v] - reference[v]).Length;
+                    on += (after.Shapes[e][v] - reference[v]).Length;
+                    count++;
+                }
+                off /= count * largest;
+                on /= count * largest;
+                sumOff += off;
+                sumOn += on;
+                worstOff = System.Math.Max(worstOff, off);
+                worstOn = System.Math.Max(worstOn, on);
+                TestContext.WriteLine($"{names[e],-16} moving region against the whole head: mean {100 * off:F3}% off, {100 * on:F3}% on");
+            }
+            TestContext.WriteLine($"moving region against the whole head, over the shapes: average {100 * sumOff / names.Length:F3}% off, {100 * sumOn / names.Length:F3}% on; worst {100 * worstOff:F3}% off, {100 * worstOn:F3}% on");
+            Assert.That(sumOn, Is.LessThanOrEqualTo(sumOff), "locality makes the mask's moving region drift more");
         }
 
         static void Check(bool identityMix)

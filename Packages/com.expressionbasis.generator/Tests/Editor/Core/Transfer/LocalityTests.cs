@@ -224,6 +224,35 @@ namespace ExpressionBasis.Tests.Transfer
         }
 
         [Test]
+        public void BestRotationRecoversARotation()
+        {
+            var random = new Random(3);
+            for (int trial = 0; trial < 20; trial++)
+            {
+                var axis = new Vec3(random.NextDouble() - 0.5, random.NextDouble() - 0.5, random.NextDouble() - 0.5).Normalized();
+                double angle = (random.NextDouble() - 0.5) * 2 * Math.PI;
+                double c = Math.Cos(angle), s = Math.Sin(angle), t = 1 - c;
+                var r0 = new Mat3(t * axis.X * axis.X + c, t * axis.X * axis.Y - s * axis.Z, t * axis.X * axis.Z + s * axis.Y,
+                                  t * axis.X * axis.Y + s * axis.Z, t * axis.Y * axis.Y + c, t * axis.Y * axis.Z - s * axis.X,
+                                  t * axis.X * axis.Z - s * axis.Y, t * axis.Y * axis.Z + s * axis.X, t * axis.Z * axis.Z + c);
+                Mat3 cov = Mat3.Zero, spread = Mat3.Zero;
+                for (int i = 0; i < 10; i++)
+                {
+                    var q = new Vec3(random.NextDouble() - 0.5, random.NextDouble() - 0.5, 0.1 * (random.NextDouble() - 0.5));
+                    cov += Mat3.Outer(r0 * q, q);
+                    spread += Mat3.Outer(q, q);
+                }
+                var r = Locality.BestRotation(cov, spread);
+                for (int i = 0; i < 3; i++)
+                    for (int j = 0; j < 3; j++)
+                        Assert.That(r[i, j], Is.EqualTo(r0[i, j]).Within(1e-9), $"trial {trial}");
+            }
+            // Points on a line fix no rotation: the identity.
+            var line = Mat3.Outer(new Vec3(1, 0, 0), new Vec3(1, 0, 0));
+            Assert.That(Locality.BestRotation(line, line)[0, 0], Is.EqualTo(1));
+        }
+
+        [Test]
         public void WeightIsASmoothStep()
         {
             Assert.That(Locality.Weight(0, 0.01, 0.05), Is.EqualTo(0));
