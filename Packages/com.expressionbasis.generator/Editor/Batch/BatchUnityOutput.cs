@@ -76,6 +76,7 @@ option works as on the command line.";
                 TargetName = targetName,
                 OutputFolder = o.UnityOutput.Replace('\\', '/').TrimEnd('/'),
                 Pin = q.Transfer.Pin,
+                Locality = q.Transfer.Locality,
                 CreatePrefab = o.Prefab,
                 AddToScene = false,
             };

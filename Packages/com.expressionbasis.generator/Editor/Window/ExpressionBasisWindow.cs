@@ -23,6 +23,7 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] bool pin = true;
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
+        [SerializeField] bool locality = true;
         [SerializeField] bool acceptMarkers;
         [SerializeField] bool writeObjs;
         [SerializeField] bool createPrefab = true;
@@ -85,6 +86,8 @@ namespace ExpressionBasis.Unity.EditorTools
             pinTolerance = EditorGUILayout.FloatField("Pin tolerance (× diagonal)", pinTolerance);
             EditorGUI.EndDisabledGroup();
             align = EditorGUILayout.Toggle("Align source to target", align);
+            // Off: --no-locality. On, a vertex whose template region is still stays still.
+            locality = EditorGUILayout.Toggle("Move only where the template moves", locality);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             bool skinned = TargetResolver.SkinnedRendererOf(targetNeutral) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(targetNeutral));
@@ -164,6 +167,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 Pin = pin,
                 PinTolerance = pinTolerance,
                 Align = align,
+                Locality = locality,
                 AcceptMarkers = acceptMarkers,
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
@@ -210,7 +214,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 Markers = markers != null ? markers.ToMarkerSet() : null,
                 MarkersName = markers != null ? MarkersName(markers) : null,
                 AcceptMarkers = s.AcceptMarkers,
-                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, Locality = s.Locality },
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
                 CorrespondenceCache = CorrespondenceCache.ForProject(),

@@ -24,6 +24,8 @@ namespace ExpressionBasis.Unity.EditorTools
         public double PinTolerance = 1e-6;
         /// <summary>The command line's alignment (off: --no-align).</summary>
         public bool Align = true;
+        /// <summary>Locality: each shape moves only where the template's moves (off: --no-locality).</summary>
+        public bool Locality = true;
         /// <summary>The command line's --accept-markers: use markers whose residual after their
         /// similarity alignment is above 10% of the target's diagonal (refused otherwise).</summary>
         public bool AcceptMarkers;
