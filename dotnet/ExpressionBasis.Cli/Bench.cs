@@ -20,7 +20,7 @@ namespace ExpressionBasis.Cli
     {
         public const string Usage =
 @"usage: expression-basis bench [generate's arguments]
-       expression-basis bench --ict DIR [--no-reference]
+       expression-basis bench --ict DIR [--no-reference] [--no-locality]
        expression-basis bench --ict-face DIR
 
 Runs generate and prints the time of each phase (read, gradient operator, factorization,
@@ -39,7 +39,8 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
             {
                 if (args.Count == 1 && (args[0] == "--help" || args[0] == "-h")) { output.WriteLine(Usage); return 0; }
                 bool reference = !args.Contains("--no-reference");
-                var rest = args.Where(a => a != "--no-reference").ToList();
+                bool locality = !args.Contains("--no-locality");
+                var rest = args.Where(a => a != "--no-reference" && (a != "--no-locality" || !args.Contains("--ict"))).ToList();
                 GenerateOptions options;
                 string temp = null;
                 if (rest.Count >= 1 && rest[0] == "--ict-face")
@@ -52,6 +53,7 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
                     if (rest.Count != 2) throw new UsageException("--ict needs the folder of the ICT Face Model");
                     temp = Path.Combine(Path.GetTempPath(), "expression-basis-bench-" + Guid.NewGuid().ToString("N").Substring(0, 8));
                     options = IctOptions(rest[1], temp, err);
+                    options.Locality = locality;
                 }
                 else options = CommandLine.ParseGenerate(rest);
                 options.Quiet = true;
