@@ -33,7 +33,7 @@ namespace ExpressionBasis.Pipeline
                 AcceptMarkers = o.AcceptMarkers,
                 MapFile = o.MapPath,
                 Correspondence = new Correspondence.CorrespondenceOptions { RequireAllPieces = o.RequireAllPieces },
-                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads, UnmatchedPieces = o.UnmatchedPieces },
+                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads, UnmatchedPieces = o.UnmatchedPieces, Locality = o.Locality },
             };
             q.ShapeFiles.AddRange(shapes);
             q.ShapeNames.AddRange(shapes.Select(ShapePaths.ShapeName));

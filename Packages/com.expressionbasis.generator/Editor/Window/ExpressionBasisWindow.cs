@@ -23,6 +23,7 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] bool pin = true;
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
+        [SerializeField] bool locality = true;
         [SerializeField] bool acceptMarkers;
         [SerializeField] bool requireAllPieces;
         [SerializeField] bool followUnmatched;
@@ -96,6 +97,8 @@ namespace ExpressionBasis.Unity.EditorTools
             requireAllPieces = EditorGUILayout.Toggle("Require a marker on every source piece", requireAllPieces);
             // The target's own teeth, eyeballs, lashes or hair cards: at the neutral, or moved rigidly with the face.
             followUnmatched = EditorGUILayout.Toggle("Unmarked target pieces follow the face", followUnmatched);
+            // Off: --no-locality. On, a vertex whose template region is still stays still.
+            locality = EditorGUILayout.Toggle("Move only where the template moves", locality);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             // "Assign" only for a renderer in a scene: changes to an imported model are not kept.
@@ -180,6 +183,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 Pin = pin,
                 PinTolerance = pinTolerance,
                 Align = align,
+                Locality = locality,
                 AcceptMarkers = acceptMarkers,
                 RequireAllPieces = requireAllPieces,
                 UnmatchedPieces = followUnmatched ? UnmatchedPieceMotion.Follow : UnmatchedPieceMotion.Stay,
@@ -232,7 +236,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 // Made through the AssetDatabase on this thread before the worker writes OBJs into it.
                 OutputFolder = plan != null ? s.OutputFolder : null,
                 AcceptMarkers = s.AcceptMarkers,
-                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, UnmatchedPieces = s.UnmatchedPieces },
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, UnmatchedPieces = s.UnmatchedPieces, Locality = s.Locality },
                 RequireAllPieces = s.RequireAllPieces,
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.

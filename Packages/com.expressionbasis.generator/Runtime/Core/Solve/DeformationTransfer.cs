@@ -144,7 +144,27 @@ namespace ExpressionBasis.Solve
                 }
                 follow?.Apply(target, x);
                 result.Shapes[e] = x;
-                result.Statistics[e] = Measure(x, target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
+            });
+            Phase("assemble");
+
+            // ---- locality (issue 8): each shape moves only where the template's moves (Locality.cs) ----
+            if (options.Locality)
+            {
+                progress?.Invoke("locality", 0);
+                var pinned = new bool[nT];
+                for (int v = 0; v < nT; v++) pinned[v] = fixedVertices.Kind[v] == FixedKind.Pinned;
+                var locality = new Locality(target, input.TargetTriangles, source, shapes, vertices, align,
+                                            fixedVertices.Piece, fixedVertices.ComponentCount, pinned,
+                                            alignedSource, input.DeformedSource ?? target, input.SourceTriangles, map, weight,
+                                            options.LocalityStill, options.LocalityFull);
+                Parallel.For(0, shapeCount, parallel, e => locality.Apply(result.Shapes[e], e));
+                Phase("locality");
+            }
+            // ---- end locality ----
+
+            Parallel.For(0, shapeCount, parallel, e =>
+            {
+                result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });
             Phase("measure");
             return result;
