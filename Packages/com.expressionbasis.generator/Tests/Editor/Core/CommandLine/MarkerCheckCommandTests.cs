@@ -1,3 +1,4 @@
+using System.Linq;
 using System.IO;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.IO;
@@ -74,7 +75,8 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 Assert.That(code, Is.EqualTo(ExitCode.Success), error);
                 Assert.That(error, Does.StartWith("warning: " + markers + ": markers accepted (--accept-markers)"));
                 Assert.That(error, Does.Contain("look 1-based"));
-                Assert.That(output, Does.Contain("1 warning above"));
+                // Markers this wrong can also put small source pieces onto the skin (a second warning).
+                Assert.That(output, Does.Match(@"\d+ warnings? above"));
                 var json = (Dictionary<string, object>)JsonReader.Parse(File.ReadAllText(report), out _);
                 var m = (Dictionary<string, object>)json["markers"];
                 Assert.That((double)m["rmsResidual"], Is.GreaterThan(MarkerCheck.RefuseRms));
@@ -82,7 +84,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 Assert.That((List<object>)m["worstPairs"], Has.Count.EqualTo(MarkerCheck.WorstCount));
                 var worst = (Dictionary<string, object>)((List<object>)m["worstPairs"])[0];
                 Assert.That(worst.Keys, Is.SupersetOf(new[] { "pair", "name", "source", "target", "residual" }));
-                Assert.That((List<object>)json["warnings"], Has.Count.EqualTo(1));
+                Assert.That(((List<object>)json["warnings"]).Cast<string>().Count(w => w.Contains("markers accepted (--accept-markers)")), Is.EqualTo(1));
             }
         }
 
@@ -148,7 +150,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 Assert.That(error, Does.StartWith("warning: " + markers + ": markers accepted"));
                 var json = (Dictionary<string, object>)JsonReader.Parse(File.ReadAllText(report), out _);
                 Assert.That(((Dictionary<string, object>)json["markers"])["status"], Is.EqualTo("accepted"));
-                Assert.That((List<object>)json["warnings"], Has.Count.EqualTo(1));
+                Assert.That(((List<object>)json["warnings"]).Cast<string>().Count(w => w.Contains("markers accepted (--accept-markers)")), Is.EqualTo(1));
             }
         }
 
