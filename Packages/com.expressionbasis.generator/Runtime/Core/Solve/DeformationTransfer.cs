@@ -119,6 +119,18 @@ namespace ExpressionBasis.Solve
             system.SolveInPlace(columns, options.Threads);
             Phase("solve");
 
+            // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
+            // equality constraints on the same factorization. Off when options.Closure is null.
+            if (options.Closure != null)
+            {
+                progress?.Invoke("closure", 0);
+                var closure = Closure.Plan(input, options.Closure, align, sourceDiagonal, usedTriangle, parallel);
+                closure.Apply(system, normal, columns, fixedPositions, parallel);
+                result.Closure = closure.Report;
+                Phase("closure");
+            }
+            // ---- end closure
+
             // Assemble the outputs and measure them.
             result.Shapes = new Vec3[shapeCount][];
             result.Statistics = new ShapeStatistics[shapeCount];

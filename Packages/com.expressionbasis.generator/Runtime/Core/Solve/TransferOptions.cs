@@ -12,6 +12,10 @@ namespace ExpressionBasis.Solve
         /// <summary>Align the source neutral to the target with a similarity transform first.</summary>
         public bool Align { get; set; } = true;
 
+        /// <summary>Closure (issue 8, Closure.cs): where a source shape brings two surfaces into
+        /// contact, the corresponding target points meet. Null turns it off.</summary>
+        public ClosureOptions Closure { get; set; } = new ClosureOptions();
+
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
     }

@@ -28,6 +28,8 @@ namespace ExpressionBasis.Solve
         public int DegenerateTargetTriangles { get; set; }
         public int DegenerateSourceTriangles { get; set; }
         public int FactorNonZeros { get; set; }
+        /// <summary>What closure did (Closure.cs); null when it was off.</summary>
+        public ClosureReport Closure { get; set; }
         /// <summary>What the caller should tell the user about the inputs (one sentence each, naming
         /// the shape), for example a source shape that moves nearly every vertex and so leaves
         /// pinning almost nothing to hold. Empty when there is nothing to say.</summary>

@@ -1,0 +1,238 @@
+using System;
+using System.Collections.Generic;
+using System.Threading.Tasks;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using MathNet.Numerics.LinearAlgebra;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>What closure did in one transfer (<see cref="TransferResult.Closure"/>).</summary>
+    public sealed class ClosureReport
+    {
+        /// <summary>Per shape: the source contact pairs found (<see cref="ContactPairs"/>).</summary>
+        public List<ContactPair>[] Pairs { get; set; }
+        /// <summary>Per shape: how many of them became constraints on the target (a pair whose two
+        /// target points are fixed vertices only, or coincide, cannot be moved and is left out).</summary>
+        public int[] ConstraintCounts { get; set; }
+        /// <summary>Distinct constraint rows over all shapes: the solves of K⁻¹ Cᵀ it took.</summary>
+        public int RowCount { get; set; }
+        /// <summary>Seconds: finding pairs and mapping them, and the constrained correction.</summary>
+        public double PlanSeconds { get; set; }
+        public double SolveSeconds { get; set; }
+    }
+
+    /// <summary>
+    /// Closure (issue 8): what meets on the template meets on the target. For each shape the
+    /// source contact pairs (a, b) (<see cref="ContactPairs"/>) are mapped to the target — each
+    /// source vertex to the target surface point nearest to it on the fitted source
+    /// (<see cref="TransferInput.DeformedSource"/>; with the same topology, the vertex itself), a
+    /// barycentric combination of three target vertices — and the transfer is solved with the
+    /// linear equality constraints p_a(x) − p_b(x) = d, d the template's residual gap in the
+    /// shape scaled by the ratio of the target's neutral gap to the source's. Lagrange
+    /// multipliers on the one factorization of K = (Gᵀ G)_ff: with x₀ = K⁻¹ r the unconstrained
+    /// solution, Z = K⁻¹ Cᵀ (one solve per distinct row over all shapes; the same for x, y, z),
+    /// the constrained minimiser is x = x₀ + Z_e μ with (C_e Z_e) μ = d − C_e x₀, a dense k × k
+    /// system per shape e on its own rows.
+    /// </summary>
+    public sealed class Closure
+    {
+        // Constraint rows over target vertices: row i is Σ Coefficient[j] x[Vertex[j]], j in Start[i]..Start[i+1].
+        readonly List<int> _start = new List<int> { 0 };
+        readonly List<int> _vertex = new List<int>();
+        readonly List<double> _coefficient = new List<double>();
+        readonly List<double> _scale = new List<double>(); // |target neutral gap| / |aligned source neutral gap|
+        readonly List<(int a, int b)> _pair = new List<(int, int)>();
+        readonly int[][] _shapeRows;
+        readonly Vec3[][] _shapeOffsets;
+        public ClosureReport Report { get; } = new ClosureReport();
+
+        Closure(int shapeCount)
+        {
+            _shapeRows = new int[shapeCount][];
+            _shapeOffsets = new Vec3[shapeCount][];
+        }
+
+        /// <summary>Finds the contact pairs of every shape and maps them onto the target.</summary>
+        public static Closure Plan(TransferInput input, ClosureOptions options, SimilarityTransform align, double sourceDiagonal,
+                                   bool[] usedTargetTriangle, ParallelOptions parallel)
+        {
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            var shapes = input.SourceShapes;
+            var source = input.SourceNeutral;
+            var closure = new Closure(shapes.Count);
+            var pairs = new List<ContactPair>[shapes.Count];
+            Parallel.For(0, shapes.Count, parallel, e =>
+                pairs[e] = ContactPairs.Find(source, shapes[e], input.SourceTriangles, options, sourceDiagonal));
+            closure.Report.Pairs = pairs;
+            closure.Report.ConstraintCounts = new int[shapes.Count];
+
+            // Each source vertex of a pair: a point on the target.
+            bool sameTopology = input.Map == null;
+            TriangleTree tree = null;
+            Vec3[] fitted = null, fittedNormal = null;
+            var point = new Dictionary<int, (int[] v, double[] w)>();
+            (int[] v, double[] w) TargetPoint(int s)
+            {
+                if (point.TryGetValue(s, out var known)) return known;
+                (int[] v, double[] w) r;
+                if (sameTopology) r = (new[] { s }, new[] { 1.0 });
+                else
+                {
+                    if (tree == null)
+                    {
+                        tree = new TriangleTree(input.TargetNeutral, input.TargetTriangles, usedTargetTriangle);
+                        fitted = input.DeformedSource ?? align.Apply(source);
+                        fittedNormal = MeshAdjacency.VertexNormals(fitted, input.SourceTriangles);
+                    }
+                    var hit = tree.Closest(fitted[s], fittedNormal[s]);
+                    if (!hit.Found) hit = tree.Closest(fitted[s], Vec3.Zero);
+                    if (!hit.Found) r = (null, null);
+                    else
+                    {
+                        var t = input.TargetTriangles;
+                        r = (new[] { t[3 * hit.Triangle], t[3 * hit.Triangle + 1], t[3 * hit.Triangle + 2] }, new[] { hit.U, hit.V, hit.W });
+                    }
+                }
+                point[s] = r;
+                return r;
+            }
+
+            var rowOf = new Dictionary<(int, int), int>();
+            var target = input.TargetNeutral;
+            for (int e = 0; e < shapes.Count; e++)
+            {
+                var rows = new List<int>();
+                var offsets = new List<Vec3>();
+                foreach (var p in pairs[e])
+                {
+                    if (!rowOf.TryGetValue((p.A, p.B), out int row))
+                    {
+                        row = -1;
+                        var pa = TargetPoint(p.A);
+                        var pb = TargetPoint(p.B);
+                        if (pa.v != null && pb.v != null)
+                        {
+                            Vec3 gapT = Vec3.Zero;
+                            for (int k = 0; k < pa.v.Length; k++) gapT += pa.w[k] * target[pa.v[k]];
+                            for (int k = 0; k < pb.v.Length; k++) gapT -= pb.w[k] * target[pb.v[k]];
+                            double gapS = align.ApplyToVector(source[p.A] - source[p.B]).Length;
+                            if (gapT.Length > 0 && gapS > 0)
+                            {
+                                row = closure._pair.Count;
+                                closure._pair.Add((p.A, p.B));
+                                closure._scale.Add(gapT.Length / gapS);
+                                for (int k = 0; k < pa.v.Length; k++) { closure._vertex.Add(pa.v[k]); closure._coefficient.Add(pa.w[k]); }
+                                for (int k = 0; k < pb.v.Length; k++) { closure._vertex.Add(pb.v[k]); closure._coefficient.Add(-pb.w[k]); }
+                                closure._start.Add(closure._vertex.Count);
+                            }
+                        }
+                        rowOf[(p.A, p.B)] = row;
+                    }
+                    if (row < 0) continue;
+                    rows.Add(row);
+                    offsets.Add(closure._scale[row] * align.ApplyToVector(shapes[e][p.A] - shapes[e][p.B]));
+                }
+                closure._shapeRows[e] = rows.ToArray();
+                closure._shapeOffsets[e] = offsets.ToArray();
+            }
+            closure.Report.PlanSeconds = clock.Elapsed.TotalSeconds;
+            return closure;
+        }
+
+        /// <summary>
+        /// Corrects the unconstrained solutions in <paramref name="columns"/> (3 per shape, over the
+        /// free vertices of <paramref name="normal"/>) so that every shape's contact rows hold;
+        /// <paramref name="fixedPositions"/> gives each shape's fixed vertices.
+        /// </summary>
+        public void Apply(FactoredSystem system, NormalEquations normal, double[][] columns, Vec3[][] fixedPositions, ParallelOptions parallel)
+        {
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            int rowCount = _pair.Count;
+            int free = normal.FreeCount;
+            var col = normal.Column;
+            // Rows over the free columns; which rows have any free vertex at all.
+            var live = new bool[rowCount];
+            var z = new double[rowCount][];
+            var liveRows = new List<double[]>();
+            for (int i = 0; i < rowCount; i++)
+            {
+                var c = new double[free];
+                for (int j = _start[i]; j < _start[i + 1]; j++)
+                {
+                    int f = col[_vertex[j]];
+                    if (f >= 0) { c[f] += _coefficient[j]; live[i] = true; }
+                }
+                if (!live[i]) continue;
+                z[i] = c;
+                liveRows.Add(c);
+            }
+            system.SolveInPlace(liveRows); // z[i] = K⁻¹ C_iᵀ
+            Report.RowCount = liveRows.Count;
+
+            Parallel.For(0, _shapeRows.Length, parallel, e =>
+            {
+                var rows = new List<int>();
+                var offsets = new List<Vec3>();
+                for (int k = 0; k < _shapeRows[e].Length; k++)
+                {
+                    int r = _shapeRows[e][k];
+                    if (!live[r]) continue;
+                    rows.Add(r);
+                    offsets.Add(_shapeOffsets[e][k]);
+                }
+                Report.ConstraintCounts[e] = rows.Count;
+                int m = rows.Count;
+                if (m == 0) return;
+                // A = C_e Z_e (symmetric positive semi-definite), a small ridge for repeated rows.
+                var a = Matrix<double>.Build.Dense(m, m);
+                double trace = 0;
+                for (int i = 0; i < m; i++)
+                    for (int j = 0; j < m; j++)
+                    {
+                        double s = RowTimes(rows[i], z[rows[j]], col);
+                        a[i, j] = s;
+                        if (i == j) trace += s;
+                    }
+                for (int i = 0; i < m; i++) a[i, i] += 1e-10 * trace / m;
+                var lu = a.LU();
+                var x = fixedPositions[e];
+                for (int c = 0; c < 3; c++)
+                {
+                    var u = columns[3 * e + c];
+                    var rhs = Vector<double>.Build.Dense(m);
+                    for (int i = 0; i < m; i++)
+                    {
+                        int r = rows[i];
+                        double value = 0; // C_i x over all vertices: free ones from u, fixed ones from x
+                        for (int j = _start[r]; j < _start[r + 1]; j++)
+                        {
+                            int f = col[_vertex[j]];
+                            value += _coefficient[j] * (f >= 0 ? u[f] : x[_vertex[j]][c]);
+                        }
+                        rhs[i] = offsets[i][c] - value;
+                    }
+                    var mu = lu.Solve(rhs);
+                    for (int i = 0; i < m; i++)
+                    {
+                        double w = mu[i];
+                        var zi = z[rows[i]];
+                        for (int f = 0; f < free; f++) u[f] += w * zi[f];
+                    }
+                }
+            });
+            Report.SolveSeconds = clock.Elapsed.TotalSeconds;
+        }
+
+        double RowTimes(int row, double[] v, int[] col)
+        {
+            double s = 0;
+            for (int j = _start[row]; j < _start[row + 1]; j++)
+            {
+                int f = col[_vertex[j]];
+                if (f >= 0) s += _coefficient[j] * v[f];
+            }
+            return s;
+        }
+    }
+}

@@ -1,0 +1,142 @@
+using System;
+using System.Collections.Generic;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>Two source vertices that a source shape brings together although they are apart
+    /// in the neutral (the upper and lower eyelid in a blink, the lips in mouthClose).</summary>
+    public readonly struct ContactPair
+    {
+        public readonly int A, B;
+        /// <summary>|x_a − x_b| in the source neutral and in the shape.</summary>
+        public readonly double NeutralDistance, ShapeDistance;
+
+        public ContactPair(int a, int b, double neutralDistance, double shapeDistance)
+        {
+            A = a; B = b; NeutralDistance = neutralDistance; ShapeDistance = shapeDistance;
+        }
+
+        /// <summary>How much of the neutral gap the shape closes: 1 − shape / neutral distance.</summary>
+        public double Closure => NeutralDistance > 0 ? 1 - ShapeDistance / NeutralDistance : 0;
+    }
+
+    /// <summary>
+    /// Finds the contact pairs of one source shape. The rule: vertices a and b with
+    /// |x_a − x_b| in the neutral above <see cref="ClosureOptions.MinNeutralGap"/> × diagonal (apart),
+    /// and in the shape at most <see cref="ClosureOptions.MaxGapRatio"/> × their neutral distance and at
+    /// most <see cref="ClosureOptions.ContactTolerance"/> × diagonal (touching), where at least one of
+    /// them moves, found with a hash grid over the shape's positions; and on two surfaces rather
+    /// than one surface compressed: the shortest path along the neutral's edges from a to b is
+    /// at least <see cref="ClosureOptions.MinSurfaceRatio"/> × their neutral distance (or there is
+    /// none: two pieces). Vertex normals do not tell the two apart on a face: the ICT eyelids'
+    /// margins, which meet in a blink, face the same way (dot up to 0.9). Each vertex is in at most
+    /// one pair: the candidates are taken greedily, smallest ratio of shape to neutral distance first.
+    /// </summary>
+    public static class ContactPairs
+    {
+        public static List<ContactPair> Find(Vec3[] neutral, Vec3[] shape, int[] triangles, ClosureOptions options, double diagonal)
+        {
+            var result = new List<ContactPair>();
+            int n = neutral.Length;
+            if (n == 0 || !(diagonal > 0)) return result;
+            double apart = options.MinNeutralGap * diagonal;
+            double touch = options.ContactTolerance * diagonal;
+            double moved2 = Math.Pow(options.MovedTolerance * diagonal, 2);
+            // Only the vertices a shape moves can start a pair; b may be still.
+            var moving = new List<int>();
+            for (int v = 0; v < n; v++) if ((shape[v] - neutral[v]).LengthSquared > moved2) moving.Add(v);
+            if (moving.Count == 0) return result;
+
+            // Hash grid of cell size `touch` over the shape's vertices.
+            var grid = new Dictionary<(int, int, int), List<int>>();
+            (int, int, int) Cell(Vec3 p) => ((int)Math.Floor(p.X / touch), (int)Math.Floor(p.Y / touch), (int)Math.Floor(p.Z / touch));
+            var used = new bool[n];
+            foreach (int t in triangles) used[t] = true;
+            for (int v = 0; v < n; v++)
+            {
+                if (!used[v]) continue;
+                var c = Cell(shape[v]);
+                if (!grid.TryGetValue(c, out var list)) grid[c] = list = new List<int>();
+                list.Add(v);
+            }
+
+            var candidates = new List<ContactPair>();
+            var seen = new HashSet<long>();
+            foreach (int a in moving)
+            {
+                if (!used[a]) continue;
+                var (cx, cy, cz) = Cell(shape[a]);
+                for (int i = -1; i <= 1; i++)
+                for (int j = -1; j <= 1; j++)
+                for (int k = -1; k <= 1; k++)
+                {
+                    if (!grid.TryGetValue((cx + i, cy + j, cz + k), out var list)) continue;
+                    foreach (int b in list)
+                    {
+                        if (b == a) continue;
+                        double d1 = (shape[a] - shape[b]).Length;
+                        if (d1 > touch) continue;
+                        double d0 = (neutral[a] - neutral[b]).Length;
+                        if (!(d0 > apart) || d1 > options.MaxGapRatio * d0) continue;
+                        long key = a < b ? ((long)a << 32) | (uint)b : ((long)b << 32) | (uint)a;
+                        if (!seen.Add(key)) continue;
+                        candidates.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
+                    }
+                }
+            }
+            candidates.Sort((p, q) => (p.ShapeDistance / p.NeutralDistance).CompareTo(q.ShapeDistance / q.NeutralDistance));
+            var taken = new bool[n];
+            List<int>[] neighbours = null;
+            foreach (var p in candidates)
+            {
+                if (taken[p.A] || taken[p.B]) continue;
+                neighbours ??= VertexNeighbours(n, triangles);
+                if (SurfaceDistanceBelow(neutral, neighbours, p.A, p.B, options.MinSurfaceRatio * p.NeutralDistance)) continue;
+                taken[p.A] = taken[p.B] = true;
+                result.Add(p);
+            }
+            result.Sort((p, q) => p.A != q.A ? p.A.CompareTo(q.A) : p.B.CompareTo(q.B));
+            return result;
+        }
+
+        static List<int>[] VertexNeighbours(int n, int[] triangles)
+        {
+            var lists = new List<int>[n];
+            for (int v = 0; v < n; v++) lists[v] = new List<int>(6);
+            for (int t = 0; t + 2 < triangles.Length; t += 3)
+                for (int k = 0; k < 3; k++)
+                {
+                    int i = triangles[t + k], j = triangles[t + (k + 1) % 3];
+                    if (!lists[i].Contains(j)) lists[i].Add(j);
+                    if (!lists[j].Contains(i)) lists[j].Add(i);
+                }
+            return lists;
+        }
+
+        /// <summary>Whether a path along the mesh's edges from a to b is shorter than
+        /// <paramref name="limit"/> (Dijkstra, bounded by the limit).</summary>
+        static bool SurfaceDistanceBelow(Vec3[] p, List<int>[] neighbours, int a, int b, double limit)
+        {
+            var distance = new Dictionary<int, double> { [a] = 0 };
+            var queue = new SortedSet<(double d, int v)> { (0, a) };
+            while (queue.Count > 0)
+            {
+                var (d, v) = queue.Min;
+                queue.Remove(queue.Min);
+                if (v == b) return true;
+                if (d > distance[v]) continue;
+                foreach (int w in neighbours[v])
+                {
+                    double dw = d + (p[v] - p[w]).Length;
+                    if (dw >= limit) continue;
+                    if (distance.TryGetValue(w, out double old) && old <= dw) continue;
+                    if (distance.ContainsKey(w)) queue.Remove((old, w));
+                    distance[w] = dw;
+                    queue.Add((dw, w));
+                }
+            }
+            return false;
+        }
+    }
+}
