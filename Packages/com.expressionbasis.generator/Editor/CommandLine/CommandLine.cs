@@ -20,7 +20,7 @@ namespace ExpressionBasis.Pipeline
         public const string GenerateUsage =
 @"usage: expression-basis generate --source-neutral S.obj --source-shapes PATH... --target-neutral T.obj --out DIR
                                 [--markers M.json [--accept-markers] | --map map.json] [--no-pin] [--pin-tolerance F]
-                                [--no-align] [--report R.json] [--gltf G.gltf] [--preview P.png]
+                                [--no-align] [--no-closure] [--report R.json] [--gltf G.gltf] [--preview P.png]
                                 [--preview-views front,three-quarter] [--threads N] [--quiet]
 
 Gives the target neutral the source's expressions by deformation transfer and writes
@@ -41,6 +41,8 @@ DIR/<shape>.obj for each source shape (named by the file's stem).
   --pin-tolerance F        a vertex is still if no expression moves it more than F × the
                            source's bounding-box diagonal (default 1e-6)
   --no-align               do not align the source to the target (similarity transform)
+  --no-closure             do not make the target meet where a source expression brings two
+                           surfaces into contact (the lids in a blink, the lips in mouthClose)
   --report R.json          write a JSON report (per-shape displacement and residual, timings)
   --gltf G.gltf            also write a glTF 2.0 file with one morph target per expression
   --preview P.png          also write a contact sheet: a grid of labelled cells (8 to a row), the
@@ -267,6 +269,7 @@ commands:
                     case "--map": o.MapPath = Value(args, ref i); break;
                     case "--no-pin": o.Pin = false; break;
                     case "--no-align": o.Align = false; break;
+                    case "--no-closure": o.Closure = false; break;
                     case "--accept-markers": o.AcceptMarkers = true; break;
                     case "--quiet": o.Quiet = true; break;
                     case "--threads":

@@ -32,7 +32,8 @@ namespace ExpressionBasis.Pipeline
                 MarkersFile = o.MarkersPath,
                 AcceptMarkers = o.AcceptMarkers,
                 MapFile = o.MapPath,
-                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads },
+                Transfer = new TransferOptions { Pin = o.Pin, PinTolerance = o.PinTolerance, Align = o.Align, Threads = o.Threads,
+                                             Closure = o.Closure ? new ClosureOptions() : null },
             };
             q.ShapeFiles.AddRange(shapes);
             q.ShapeNames.AddRange(shapes.Select(ShapePaths.ShapeName));

@@ -13,6 +13,8 @@ namespace ExpressionBasis.Pipeline
         public bool Pin { get; set; } = true;
         public double PinTolerance { get; set; } = 1e-6;
         public bool Align { get; set; } = true;
+        /// <summary>Closure (issue 8): target points meet where the source's surfaces do; --no-closure turns it off.</summary>
+        public bool Closure { get; set; } = true;
         public string ReportPath { get; set; }
         /// <summary>A glTF 2.0 file with the target and one morph target per expression.</summary>
         public string GltfPath { get; set; }

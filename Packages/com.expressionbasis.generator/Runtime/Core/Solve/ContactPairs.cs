@@ -88,11 +88,18 @@ namespace ExpressionBasis.Solve
             candidates.Sort((p, q) => (p.ShapeDistance / p.NeutralDistance).CompareTo(q.ShapeDistance / q.NeutralDistance));
             var taken = new bool[n];
             List<int>[] neighbours = null;
+            // One bounded Dijkstra per vertex A, as far as its widest candidate needs.
+            var reach = new Dictionary<int, double>();
+            foreach (var p in candidates)
+                reach[p.A] = Math.Max(reach.TryGetValue(p.A, out double r) ? r : 0, options.MinSurfaceRatio * p.NeutralDistance);
+            var surface = new Dictionary<int, Dictionary<int, double>>();
             foreach (var p in candidates)
             {
                 if (taken[p.A] || taken[p.B]) continue;
                 neighbours ??= VertexNeighbours(n, triangles);
-                if (SurfaceDistanceBelow(neutral, neighbours, p.A, p.B, options.MinSurfaceRatio * p.NeutralDistance)) continue;
+                if (!surface.TryGetValue(p.A, out var from))
+                    surface[p.A] = from = SurfaceDistances(neutral, neighbours, p.A, reach[p.A]);
+                if (from.TryGetValue(p.B, out double along) && along < options.MinSurfaceRatio * p.NeutralDistance) continue;
                 taken[p.A] = taken[p.B] = true;
                 result.Add(p);
             }
@@ -114,29 +121,52 @@ namespace ExpressionBasis.Solve
             return lists;
         }
 
-        /// <summary>Whether a path along the mesh's edges from a to b is shorter than
-        /// <paramref name="limit"/> (Dijkstra, bounded by the limit).</summary>
-        static bool SurfaceDistanceBelow(Vec3[] p, List<int>[] neighbours, int a, int b, double limit)
+        /// <summary>Distances along the mesh's edges from <paramref name="a"/> to every vertex
+        /// nearer than <paramref name="limit"/> (Dijkstra with a binary heap, bounded by the limit).</summary>
+        static Dictionary<int, double> SurfaceDistances(Vec3[] p, List<int>[] neighbours, int a, double limit)
         {
             var distance = new Dictionary<int, double> { [a] = 0 };
-            var queue = new SortedSet<(double d, int v)> { (0, a) };
-            while (queue.Count > 0)
+            var heap = new List<(double d, int v)> { (0, a) };
+            while (heap.Count > 0)
             {
-                var (d, v) = queue.Min;
-                queue.Remove(queue.Min);
-                if (v == b) return true;
+                var (d, v) = heap[0];
+                var last = heap[heap.Count - 1];
+                heap.RemoveAt(heap.Count - 1);
+                if (heap.Count > 0)
+                {
+                    int i = 0;
+                    while (true)
+                    {
+                        int l = 2 * i + 1, r = l + 1, m = i;
+                        double dm = last.d;
+                        if (l < heap.Count && heap[l].d < dm) { m = l; dm = heap[l].d; }
+                        if (r < heap.Count && heap[r].d < dm) m = r;
+                        if (m == i) break;
+                        heap[i] = heap[m];
+                        i = m;
+                    }
+                    heap[i] = last;
+                }
                 if (d > distance[v]) continue;
                 foreach (int w in neighbours[v])
                 {
                     double dw = d + (p[v] - p[w]).Length;
                     if (dw >= limit) continue;
                     if (distance.TryGetValue(w, out double old) && old <= dw) continue;
-                    if (distance.ContainsKey(w)) queue.Remove((old, w));
                     distance[w] = dw;
-                    queue.Add((dw, w));
+                    heap.Add((dw, w));
+                    int k = heap.Count - 1;
+                    while (k > 0)
+                    {
+                        int parent = (k - 1) / 2;
+                        if (heap[parent].d <= dw) break;
+                        heap[k] = heap[parent];
+                        k = parent;
+                    }
+                    heap[k] = (dw, w);
                 }
             }
-            return false;
+            return distance;
         }
     }
 }
