@@ -15,6 +15,8 @@ namespace ExpressionBasis.Solve
         /// <summary>... and the path along the neutral's edges between them is at least this many
         /// times their neutral distance (two surfaces, not one compressed).</summary>
         public double MinSurfaceRatio { get; set; } = 2;
+        /// <summary>... the neutral distance in that rule capped at this (the path search stays local).</summary>
+        public double SurfaceSearchCap { get; set; } = 0.02;
         /// <summary>A vertex that the shape moves by more than this can start a pair.</summary>
         public double MovedTolerance { get; set; } = 1e-4;
     }

@@ -28,8 +28,9 @@ namespace ExpressionBasis.Solve
     /// most <see cref="ClosureOptions.ContactTolerance"/> × diagonal (touching), where at least one of
     /// them moves, found with a hash grid over the shape's positions; and on two surfaces rather
     /// than one surface compressed: the shortest path along the neutral's edges from a to b is
-    /// at least <see cref="ClosureOptions.MinSurfaceRatio"/> × their neutral distance (or there is
-    /// none: two pieces). Vertex normals do not tell the two apart on a face: the ICT eyelids'
+    /// at least <see cref="ClosureOptions.MinSurfaceRatio"/> × their neutral distance, the distance
+    /// capped at <see cref="ClosureOptions.SurfaceSearchCap"/> × diagonal so that the search stays
+    /// local (or there is no path: two pieces). Vertex normals do not tell the two apart on a face: the ICT eyelids'
     /// margins, which meet in a blink, face the same way (dot up to 0.9). Each vertex is in at most
     /// one pair: the candidates are taken greedily, smallest ratio of shape to neutral distance first.
     /// </summary>
@@ -88,18 +89,12 @@ namespace ExpressionBasis.Solve
             candidates.Sort((p, q) => (p.ShapeDistance / p.NeutralDistance).CompareTo(q.ShapeDistance / q.NeutralDistance));
             var taken = new bool[n];
             List<int>[] neighbours = null;
-            // One bounded Dijkstra per vertex A, as far as its widest candidate needs.
-            var reach = new Dictionary<int, double>();
-            foreach (var p in candidates)
-                reach[p.A] = Math.Max(reach.TryGetValue(p.A, out double r) ? r : 0, options.MinSurfaceRatio * p.NeutralDistance);
-            var surface = new Dictionary<int, Dictionary<int, double>>();
             foreach (var p in candidates)
             {
                 if (taken[p.A] || taken[p.B]) continue;
                 neighbours ??= VertexNeighbours(n, triangles);
-                if (!surface.TryGetValue(p.A, out var from))
-                    surface[p.A] = from = SurfaceDistances(neutral, neighbours, p.A, reach[p.A]);
-                if (from.TryGetValue(p.B, out double along) && along < options.MinSurfaceRatio * p.NeutralDistance) continue;
+                double limit = options.MinSurfaceRatio * Math.Min(p.NeutralDistance, options.SurfaceSearchCap * diagonal);
+                if (SurfacePathShorter(neutral, neighbours, p.A, p.B, limit)) continue;
                 taken[p.A] = taken[p.B] = true;
                 result.Add(p);
             }
@@ -121,15 +116,16 @@ namespace ExpressionBasis.Solve
             return lists;
         }
 
-        /// <summary>Distances along the mesh's edges from <paramref name="a"/> to every vertex
-        /// nearer than <paramref name="limit"/> (Dijkstra with a binary heap, bounded by the limit).</summary>
-        static Dictionary<int, double> SurfaceDistances(Vec3[] p, List<int>[] neighbours, int a, double limit)
+        /// <summary>Whether a path along the mesh's edges from a to b is shorter than
+        /// <paramref name="limit"/>: A* with the straight-line distance to b as the estimate, so
+        /// only the ellipsoid of paths under the limit is searched.</summary>
+        static bool SurfacePathShorter(Vec3[] p, List<int>[] neighbours, int a, int b, double limit)
         {
-            var distance = new Dictionary<int, double> { [a] = 0 };
-            var heap = new List<(double d, int v)> { (0, a) };
+            var g = new Dictionary<int, double> { [a] = 0 };
+            var heap = new List<(double f, int v)> { ((p[a] - p[b]).Length, a) };
             while (heap.Count > 0)
             {
-                var (d, v) = heap[0];
+                var (f, v) = heap[0];
                 var last = heap[heap.Count - 1];
                 heap.RemoveAt(heap.Count - 1);
                 if (heap.Count > 0)
@@ -138,35 +134,38 @@ namespace ExpressionBasis.Solve
                     while (true)
                     {
                         int l = 2 * i + 1, r = l + 1, m = i;
-                        double dm = last.d;
-                        if (l < heap.Count && heap[l].d < dm) { m = l; dm = heap[l].d; }
-                        if (r < heap.Count && heap[r].d < dm) m = r;
+                        double fm = last.f;
+                        if (l < heap.Count && heap[l].f < fm) { m = l; fm = heap[l].f; }
+                        if (r < heap.Count && heap[r].f < fm) m = r;
                         if (m == i) break;
                         heap[i] = heap[m];
                         i = m;
                     }
                     heap[i] = last;
                 }
-                if (d > distance[v]) continue;
+                if (v == b) return true;
+                double gv = g[v];
+                if (f > gv + (p[v] - p[b]).Length + 1e-12 * limit) continue; // a stale entry
                 foreach (int w in neighbours[v])
                 {
-                    double dw = d + (p[v] - p[w]).Length;
-                    if (dw >= limit) continue;
-                    if (distance.TryGetValue(w, out double old) && old <= dw) continue;
-                    distance[w] = dw;
-                    heap.Add((dw, w));
+                    double gw = gv + (p[v] - p[w]).Length;
+                    double fw = gw + (p[w] - p[b]).Length;
+                    if (fw >= limit) continue;
+                    if (g.TryGetValue(w, out double old) && old <= gw) continue;
+                    g[w] = gw;
+                    heap.Add((fw, w));
                     int k = heap.Count - 1;
                     while (k > 0)
                     {
                         int parent = (k - 1) / 2;
-                        if (heap[parent].d <= dw) break;
+                        if (heap[parent].f <= fw) break;
                         heap[k] = heap[parent];
                         k = parent;
                     }
-                    heap[k] = (dw, w);
+                    heap[k] = (fw, w);
                 }
             }
-            return distance;
+            return false;
         }
     }
 }
