@@ -20,6 +20,11 @@ namespace ExpressionBasis.Solve
         /// <summary>Seconds: finding pairs and mapping them, and the constrained correction.</summary>
         public double PlanSeconds { get; set; }
         public double SolveSeconds { get; set; }
+        /// <summary>Per shape with constraints: vertices that pass through another piece's surface
+        /// (<see cref="PassThrough"/>) on the target and on the template; 0 for the other shapes.</summary>
+        public int[] PassThroughTarget { get; set; }
+        public int[] PassThroughTemplate { get; set; }
+        public double CheckSeconds { get; set; }
     }
 
     /// <summary>
@@ -222,6 +227,40 @@ namespace ExpressionBasis.Solve
                 }
             });
             Report.SolveSeconds = clock.Elapsed.TotalSeconds;
+        }
+
+        /// <summary>
+        /// For each shape that closure constrained: counts the target's vertices that pass through
+        /// another piece's surface and the template's, and warns where the target has more
+        /// (closure made the lids meet, but over an eyeball further forward than the template's
+        /// they would pass through it; this is not enforced).
+        /// </summary>
+        public void CheckPassThrough(TransferResult result, TransferInput input, FixedVertices fixedVertices,
+                                     ClosureOptions options, double sourceDiagonal, double targetDiagonal, System.Threading.Tasks.ParallelOptions parallel)
+        {
+            var clock = System.Diagnostics.Stopwatch.StartNew();
+            int shapes = _shapeRows.Length;
+            Report.PassThroughTarget = new int[shapes];
+            Report.PassThroughTemplate = new int[shapes];
+            var sourcePiece = MeshAdjacency.Pieces(input.SourceNeutral.Length, input.SourceTriangles, null, out int sourcePieces);
+            Parallel.For(0, shapes, parallel, e =>
+            {
+                if (Report.ConstraintCounts[e] == 0) return;
+                Report.PassThroughTarget[e] = PassThrough.Count(input.TargetNeutral, result.Shapes[e], input.TargetTriangles,
+                    fixedVertices.Piece, fixedVertices.ComponentCount, options.MovedTolerance * targetDiagonal);
+                if (Report.PassThroughTarget[e] > 0)
+                    Report.PassThroughTemplate[e] = PassThrough.Count(input.SourceNeutral, input.SourceShapes[e], input.SourceTriangles,
+                        sourcePiece, sourcePieces, options.MovedTolerance * sourceDiagonal);
+            });
+            for (int e = 0; e < shapes; e++)
+            {
+                if (Report.PassThroughTarget[e] <= Report.PassThroughTemplate[e]) continue;
+                string name = input.ShapeNames != null ? $"'{input.ShapeNames[e]}'" : $"{e}";
+                result.Warnings.Add($"source shape {name}: {Report.PassThroughTarget[e]} target vertices pass through another part's surface " +
+                                    $"(the template's: {Report.PassThroughTemplate[e]}), for example a closed lid through an eyeball that sits further forward " +
+                                    "than the template's; closure makes the contacts meet but does not keep other parts out");
+            }
+            Report.CheckSeconds = clock.Elapsed.TotalSeconds;
         }
 
         double RowTimes(int row, double[] v, int[] col)

@@ -121,10 +121,11 @@ namespace ExpressionBasis.Solve
 
             // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
             // equality constraints on the same factorization. Off when options.Closure is null.
+            Closure closure = null;
             if (options.Closure != null)
             {
                 progress?.Invoke("closure", 0);
-                var closure = Closure.Plan(input, options.Closure, align, sourceDiagonal, usedTriangle, parallel);
+                closure = Closure.Plan(input, options.Closure, align, sourceDiagonal, usedTriangle, parallel);
                 closure.Apply(system, normal, columns, fixedPositions, parallel);
                 result.Closure = closure.Report;
                 Phase("closure");
@@ -146,6 +147,13 @@ namespace ExpressionBasis.Solve
                 result.Statistics[e] = Measure(x, target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });
             Phase("measure");
+            // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
+            if (closure != null)
+            {
+                closure.CheckPassThrough(result, input, fixedVertices, options.Closure, sourceDiagonal, targetDiagonal, parallel);
+                Phase("closure check");
+            }
+            // ---- end closure
             return result;
         }
 

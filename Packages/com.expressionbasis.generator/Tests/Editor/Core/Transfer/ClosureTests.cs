@@ -159,6 +159,64 @@ namespace ExpressionBasis.Tests.Transfer
             }
         }
 
+        /// <summary>A UV sphere (another piece) appended to a mesh: its positions and triangles.</summary>
+        static void AddBall(List<Vec3> p, List<int> tri, Vec3 centre, double radius)
+        {
+            const int rings = 10, segments = 16;
+            int first = p.Count;
+            p.Add(centre + new Vec3(0, 0, radius)); // front pole
+            for (int r = 1; r < rings; r++)
+                for (int k = 0; k < segments; k++)
+                {
+                    double theta = Math.PI * r / rings, phi = 2 * Math.PI * k / segments;
+                    p.Add(centre + radius * new Vec3(Math.Sin(theta) * Math.Cos(phi), Math.Sin(theta) * Math.Sin(phi), Math.Cos(theta)));
+                }
+            int back = p.Count;
+            p.Add(centre + new Vec3(0, 0, -radius));
+            int At(int r, int k) => first + 1 + (r - 1) * segments + (k % segments);
+            for (int k = 0; k < segments; k++)
+            {
+                tri.AddRange(new[] { first, At(1, k), At(1, k + 1) });
+                for (int r = 1; r < rings - 1; r++)
+                    tri.AddRange(new[] { At(r, k), At(r + 1, k), At(r + 1, k + 1), At(r, k), At(r + 1, k + 1), At(r, k + 1) });
+                tri.AddRange(new[] { At(rings - 1, k), back, At(rings - 1, k + 1) });
+            }
+        }
+
+        [Test]
+        public void ALidClosedThroughAnEyeballFurtherForwardIsWarnedAbout()
+        {
+            // The sheet with a ball behind the opening (its front 0.05 behind the rims, so the
+            // template's blink passes in front of it); on the target the ball sits forward, 0.15
+            // out of the opening, and the closed rims go through it.
+            var s = MakeSheet();
+            var blink = Blink(s);
+            int n = s.Neutral.Length;
+            var p = s.Neutral.ToList();
+            var tri = s.Triangles.ToList();
+            AddBall(p, tri, new Vec3(0, 0, -0.3), 0.25);
+            var source = p.ToArray();
+            var shape = blink.Concat(source.Skip(n)).ToArray();
+            var fitted = Enumerable.Range(0, n).Select(v => Open(s, v)).Concat(source.Skip(n).Select(q => q + new Vec3(0, 0, 0.2))).ToArray();
+            var sub = new MidpointSubdivision(source.Length, tri.ToArray());
+            var target = sub.Apply(fitted);
+            TransferResult Run(bool closure) => DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = source, SourceTriangles = tri.ToArray(), SourceShapes = new[] { shape }, ShapeNames = new[] { "blink" },
+                TargetNeutral = target, TargetTriangles = sub.Triangles,
+                Map = sub.Map(tri.Count / 3), Vertices = sub.Vertices(), DeformedSource = fitted,
+            }, new TransferOptions { Closure = closure ? new ClosureOptions() : null });
+            var result = Run(true);
+            foreach (var w in result.Warnings) TestContext.WriteLine(w);
+            TestContext.WriteLine($"pass through: target {result.Closure.PassThroughTarget[0]}, template {result.Closure.PassThroughTemplate[0]}, check {result.Closure.CheckSeconds:F3} s");
+            Assert.That(Closure(target, result.Shapes[0], s.Upper, s.Lower), Is.GreaterThanOrEqualTo(0.95 * TemplateClosure), "closure still closes");
+            Assert.That(result.Closure.PassThroughTemplate[0], Is.EqualTo(0));
+            Assert.That(result.Closure.PassThroughTarget[0], Is.GreaterThan(0));
+            Assert.That(result.Warnings, Has.Some.Contains("'blink'").And.Contains("pass through another part's surface"));
+            // The sheet of the other tests has no second part: nothing to warn about.
+            Assert.That(Transfer(closure: true).result.Warnings, Has.None.Contains("pass through"));
+        }
+
         [Test]
         public void ASheetWithoutContactGetsNoPairs()
         {
