@@ -20,8 +20,10 @@ namespace ExpressionBasis.Solve
         /// <summary>Seconds: finding pairs and mapping them, and the constrained correction.</summary>
         public double PlanSeconds { get; set; }
         public double SolveSeconds { get; set; }
-        /// <summary>Per shape with constraints: vertices that pass through another piece's surface
-        /// (<see cref="PassThrough"/>) on the target and on the template; 0 for the other shapes.</summary>
+        /// <summary>Per shape with constraints: target vertices that pass through another piece's
+        /// surface (<see cref="PassThrough"/>) where the template's vertices they sit on do not, and
+        /// the template's own count of such vertices (the ICT head's layers — lashes, occlusion
+        /// — pass through each other in a blink); 0 for the other shapes.</summary>
         public int[] PassThroughTarget { get; set; }
         public int[] PassThroughTemplate { get; set; }
         public double CheckSeconds { get; set; }
@@ -230,38 +232,65 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>
-        /// For each shape that closure constrained: counts the target's vertices that pass through
-        /// another piece's surface and the template's, and warns where the target has more
-        /// (closure made the lids meet, but over an eyeball further forward than the template's
-        /// they would pass through it; this is not enforced).
+        /// For each shape that closure constrained: the target's vertices that pass through another
+        /// piece's surface (<see cref="PassThrough"/>) where none of the source vertices they sit on
+        /// does in the template, with a warning naming the shape (closure made the lids meet, but
+        /// over an eyeball further forward than the template's they pass through it; this is
+        /// reported, not enforced).
         /// </summary>
-        public void CheckPassThrough(TransferResult result, TransferInput input, FixedVertices fixedVertices,
-                                     ClosureOptions options, double sourceDiagonal, double targetDiagonal, System.Threading.Tasks.ParallelOptions parallel)
+        public void CheckPassThrough(TransferResult result, TransferInput input, FixedVertices fixedVertices, VertexCorrespondence vertices, bool[] sourceUsed,
+                                     ClosureOptions options, double sourceDiagonal, double targetDiagonal, ParallelOptions parallel)
         {
             var clock = System.Diagnostics.Stopwatch.StartNew();
             int shapes = _shapeRows.Length;
             Report.PassThroughTarget = new int[shapes];
             Report.PassThroughTemplate = new int[shapes];
-            var sourcePiece = MeshAdjacency.Pieces(input.SourceNeutral.Length, input.SourceTriangles, null, out int sourcePieces);
+            bool any = false;
+            for (int e = 0; e < shapes; e++) any |= Report.ConstraintCounts[e] > 0;
+            if (!any || fixedVertices.ComponentCount < 2) { Report.CheckSeconds = clock.Elapsed.TotalSeconds; return; }
+            var onTarget = new PassThrough(input.TargetNeutral, input.TargetTriangles, fixedVertices.Piece, fixedVertices.ComponentCount);
+            PassThrough onSource = null;
+            var sourceLock = new object();
             Parallel.For(0, shapes, parallel, e =>
             {
                 if (Report.ConstraintCounts[e] == 0) return;
-                Report.PassThroughTarget[e] = PassThrough.Count(input.TargetNeutral, result.Shapes[e], input.TargetTriangles,
-                    fixedVertices.Piece, fixedVertices.ComponentCount, options.MovedTolerance * targetDiagonal);
-                if (Report.PassThroughTarget[e] > 0)
-                    Report.PassThroughTemplate[e] = PassThrough.Count(input.SourceNeutral, input.SourceShapes[e], input.SourceTriangles,
-                        sourcePiece, sourcePieces, options.MovedTolerance * sourceDiagonal);
+                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true);
+                if (target == null) return;
+                lock (sourceLock)
+                    if (onSource == null)
+                    {
+                        var piece = MeshAdjacency.Pieces(input.SourceNeutral.Length, input.SourceTriangles, sourceUsed, out int pieces);
+                        onSource = new PassThrough(input.SourceNeutral, input.SourceTriangles, piece, pieces);
+                    }
+                var template = onSource.Flags(input.SourceShapes[e], options.MovedTolerance * sourceDiagonal, strict: false);
+                int count = 0, templateCount = 0;
+                if (template != null) foreach (bool f in template) if (f) templateCount++;
+                for (int v = 0; v < target.Length; v++)
+                {
+                    if (!target[v]) continue;
+                    bool also = false;
+                    for (int k = vertices.Start[v]; k < vertices.Start[v + 1] && !also; k++)
+                        also = template != null && vertices.Weight[k] > 0 && template[vertices.SourceVertex[k]];
+                    if (!also) count++;
+                }
+                Report.PassThroughTarget[e] = count;
+                Report.PassThroughTemplate[e] = templateCount;
             });
             for (int e = 0; e < shapes; e++)
             {
-                if (Report.PassThroughTarget[e] <= Report.PassThroughTemplate[e]) continue;
+                if (Report.PassThroughTarget[e] < MinPassThroughToWarn) continue;
                 string name = input.ShapeNames != null ? $"'{input.ShapeNames[e]}'" : $"{e}";
                 result.Warnings.Add($"source shape {name}: {Report.PassThroughTarget[e]} target vertices pass through another part's surface " +
-                                    $"(the template's: {Report.PassThroughTemplate[e]}), for example a closed lid through an eyeball that sits further forward " +
+                                    "where the template's do not, for example a closed lid through an eyeball that sits further forward " +
                                     "than the template's; closure makes the contacts meet but does not keep other parts out");
             }
             Report.CheckSeconds = clock.Elapsed.TotalSeconds;
         }
+
+        /// <summary>Fewer vertices than this passing through is not warned about: where the closest
+        /// point on another part jumps between two triangles of a fold, round-off in the solve can
+        /// flip the side of a vertex or two (the ICT head onto itself: 1 vertex of eyeBlink_R).</summary>
+        public const int MinPassThroughToWarn = 5;
 
         double RowTimes(int row, double[] v, int[] col)
         {

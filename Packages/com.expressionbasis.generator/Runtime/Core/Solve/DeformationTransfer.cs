@@ -150,7 +150,7 @@ namespace ExpressionBasis.Solve
             // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
             if (closure != null)
             {
-                closure.CheckPassThrough(result, input, fixedVertices, options.Closure, sourceDiagonal, targetDiagonal, parallel);
+                closure.CheckPassThrough(result, input, fixedVertices, vertices, frames.Valid, options.Closure, sourceDiagonal, targetDiagonal, parallel);
                 Phase("closure check");
             }
             // ---- end closure

@@ -13,44 +13,66 @@ namespace ExpressionBasis.Solve
     /// clearly off the surface along the normal (|signed distance| ≥ half the distance, so not
     /// off an open surface's edge), in front in the neutral and behind in the expression.
     /// </summary>
-    public static class PassThrough
+    public sealed class PassThrough
     {
-        /// <summary>How many vertices of <paramref name="shape"/> pass through another piece's
-        /// surface; <paramref name="piece"/>: each vertex's piece (−1: none).</summary>
-        public static int Count(Vec3[] neutral, Vec3[] shape, int[] triangles, int[] piece, int pieceCount, double moveTolerance)
+        readonly Vec3[] _neutral;
+        readonly int[] _triangles, _piece, _trianglePiece;
+        readonly bool[] _use;
+        readonly int _pieceCount;
+        readonly bool[][] _allowed;
+        readonly TriangleTree _before;
+
+        /// <summary><paramref name="piece"/>: each vertex's piece (−1: none).</summary>
+        public PassThrough(Vec3[] neutral, int[] triangles, int[] piece, int pieceCount)
         {
+            _neutral = neutral;
+            _triangles = triangles;
+            _piece = piece;
+            _pieceCount = pieceCount;
             int m = triangles.Length / 3;
-            var trianglePiece = new int[m];
-            var use = new bool[m];
+            _trianglePiece = new int[m];
+            _use = new bool[m];
             for (int t = 0; t < m; t++)
             {
-                trianglePiece[t] = piece[triangles[3 * t]];
-                use[t] = trianglePiece[t] >= 0;
+                _trianglePiece[t] = piece[triangles[3 * t]];
+                _use[t] = _trianglePiece[t] >= 0;
             }
-            if (pieceCount < 2) return 0;
-            TriangleTree before = null, after = null;
-            var allowed = new bool[pieceCount][];
-            int count = 0;
-            for (int v = 0; v < neutral.Length; v++)
+            _allowed = new bool[pieceCount][];
+            for (int p = 0; p < pieceCount; p++)
             {
-                int p = piece[v];
-                if (p < 0) continue;
-                double moved = (shape[v] - neutral[v]).Length;
-                if (!(moved > moveTolerance)) continue;
-                before ??= new TriangleTree(neutral, triangles, use);
-                after ??= new TriangleTree(shape, triangles, use);
-                if (allowed[p] == null)
-                {
-                    allowed[p] = new bool[pieceCount];
-                    for (int q = 0; q < pieceCount; q++) allowed[p][q] = q != p;
-                }
-                double radius = 2 * moved;
-                var h0 = before.Closest(neutral[v], Vec3.Zero, radius, trianglePiece, allowed[p]);
-                if (!h0.Found || !(Side(before, h0, neutral[v]) > 0)) continue;
-                var h1 = after.Closest(shape[v], Vec3.Zero, radius, trianglePiece, allowed[p]);
-                if (h1.Found && Side(after, h1, shape[v]) < 0) count++;
+                _allowed[p] = new bool[pieceCount];
+                for (int q = 0; q < pieceCount; q++) _allowed[p][q] = q != p;
             }
-            return count;
+            if (pieceCount >= 2) _before = new TriangleTree(neutral, triangles, _use);
+        }
+
+        /// <summary>The vertices of <paramref name="shape"/> that pass through another piece's
+        /// surface (null when none can: fewer than two pieces, or nothing moves). Strict: clearly
+        /// behind it, by 2% of the vertex's displacement; loose (to compare with): not clearly in
+        /// front, so that round-off on a vertex that touches the surface is not a difference.</summary>
+        public bool[] Flags(Vec3[] shape, double moveTolerance, bool strict)
+        {
+            if (_before == null) return null;
+            TriangleTree after = null;
+            bool[] flags = null;
+            for (int v = 0; v < _neutral.Length; v++)
+            {
+                int p = _piece[v];
+                if (p < 0) continue;
+                double moved = (shape[v] - _neutral[v]).Length;
+                if (!(moved > moveTolerance)) continue;
+                double radius = 2 * moved;
+                var h0 = _before.Closest(_neutral[v], Vec3.Zero, radius, _trianglePiece, _allowed[p]);
+                if (!h0.Found || !(Side(_before, h0, _neutral[v]) > 0)) continue;
+                after ??= new TriangleTree(shape, _triangles, _use);
+                var h1 = after.Closest(shape[v], Vec3.Zero, radius, _trianglePiece, _allowed[p]);
+                if (!h1.Found) continue;
+                var d = shape[v] - h1.Point;
+                double behind = -Vec3.Dot(d, after.Normal(h1.Triangle)); // > 0 behind the surface
+                bool through = strict ? behind > 0.02 * moved && behind >= 0.5 * d.Length : behind > -0.02 * moved;
+                if (through) (flags ??= new bool[_neutral.Length])[v] = true;
+            }
+            return flags;
         }
 
         /// <summary>+1 in front of the surface at the hit, −1 behind, 0 where it is unclear.</summary>

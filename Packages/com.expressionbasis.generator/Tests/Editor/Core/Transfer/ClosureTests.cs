@@ -213,6 +213,14 @@ namespace ExpressionBasis.Tests.Transfer
             Assert.That(result.Closure.PassThroughTemplate[0], Is.EqualTo(0));
             Assert.That(result.Closure.PassThroughTarget[0], Is.GreaterThan(0));
             Assert.That(result.Warnings, Has.Some.Contains("'blink'").And.Contains("pass through another part's surface"));
+            // With the ball where the template has it, nothing passes through.
+            var control = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = source, SourceTriangles = tri.ToArray(), SourceShapes = new[] { shape }, ShapeNames = new[] { "blink" },
+                TargetNeutral = sub.Apply(source), TargetTriangles = sub.Triangles, Map = sub.Map(tri.Count / 3), Vertices = sub.Vertices(),
+            });
+            Assert.That(control.Closure.PassThroughTarget[0], Is.EqualTo(0));
+            Assert.That(control.Warnings, Has.None.Contains("pass through"));
             // The sheet of the other tests has no second part: nothing to warn about.
             Assert.That(Transfer(closure: true).result.Warnings, Has.None.Contains("pass through"));
         }

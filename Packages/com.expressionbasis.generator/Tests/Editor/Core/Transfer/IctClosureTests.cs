@@ -130,6 +130,43 @@ namespace ExpressionBasis.Tests.Transfer
             Assert.That(result.Closure.Pairs[2].Count, Is.GreaterThan(0), "mouthClose brings the lips together");
         }
 
+        /// <summary>
+        /// The whole ICT head (56 pieces, same topology) with the eyeballs 0.4 cm further forward and
+        /// the lids over them likewise: the blink's lids meet, and the check names the shape whose
+        /// target passes through another part where the template does not (the lid through the
+        /// eyeball) — closure warns about it; it does not enforce it.
+        /// </summary>
+        [Test]
+        public void EyeballsFurtherForwardThanTheLidsAreWarnedAbout()
+        {
+            var ict = SharedData.IctOrIgnore();
+            var neutral = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var blinks = new[] { "eyeBlink_L", "eyeBlink_R" }.Select(n => ObjMesh.Read(Path.Combine(ict, n + ".obj"), keepLayout: false).Positions).ToList();
+            var target = neutral.Positions.ToArray();
+            for (int v = 21451; v <= 24590; v++) target[v] += new Vec3(0, 0, 0.4); // the eyeballs
+            var result = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = neutral.Positions, SourceTriangles = neutral.Triangles, SourceShapes = blinks,
+                ShapeNames = new[] { "eyeBlink_L", "eyeBlink_R" }, TargetNeutral = target, TargetTriangles = neutral.Triangles,
+            });
+            foreach (var w in result.Warnings) TestContext.WriteLine(w);
+            for (int e = 0; e < 2; e++)
+                TestContext.WriteLine($"eyeBlink {e}: {result.Closure.ConstraintCounts[e]} constraints, pass through: target {result.Closure.PassThroughTarget[e]}, " +
+                                      $"template {result.Closure.PassThroughTemplate[e]}; check {result.Closure.CheckSeconds:F2} s, plan {result.Closure.PlanSeconds:F2} s, solve {result.Closure.SolveSeconds:F2} s");
+            Assert.That(result.Closure.ConstraintCounts, Has.All.GreaterThan(0));
+            Assert.That(result.Warnings, Has.Some.Contains("'eyeBlink_L'").And.Contains("pass through"));
+            Assert.That(result.Warnings, Has.Some.Contains("'eyeBlink_R'").And.Contains("pass through"));
+            // The control: the ICT head onto itself passes through nothing the template does not.
+            var same = DeformationTransfer.Run(new TransferInput
+            {
+                SourceNeutral = neutral.Positions, SourceTriangles = neutral.Triangles, SourceShapes = blinks,
+                ShapeNames = new[] { "eyeBlink_L", "eyeBlink_R" }, TargetNeutral = neutral.Positions, TargetTriangles = neutral.Triangles,
+            });
+            TestContext.WriteLine($"onto itself: pass through {same.Closure.PassThroughTarget[0]}, {same.Closure.PassThroughTarget[1]}");
+            Assert.That(same.Closure.PassThroughTarget, Has.All.LessThan(Solve.Closure.MinPassThroughToWarn));
+            Assert.That(same.Warnings, Has.None.Contains("pass through"));
+        }
+
         /// <summary>The cost: all 57 expressions, with and without closure (run by hand).</summary>
         [Test, Explicit("timing only")]
         public void TimeForAllExpressions()
