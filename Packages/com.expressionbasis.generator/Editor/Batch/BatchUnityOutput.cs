@@ -76,6 +76,7 @@ option works as on the command line.";
                 TargetName = targetName,
                 OutputFolder = o.UnityOutput.Replace('\\', '/').TrimEnd('/'),
                 Pin = q.Transfer.Pin,
+                Closure = q.Transfer.Closure != null,
                 CreatePrefab = o.Prefab,
                 AddToScene = false,
             };

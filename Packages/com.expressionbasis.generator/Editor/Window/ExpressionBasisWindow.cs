@@ -21,6 +21,7 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] Object targetNeutral;
         [SerializeField] CorrespondenceMarkers markers;
         [SerializeField] bool pin = true;
+        [SerializeField] bool closure = true;
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
         [SerializeField] bool acceptMarkers;
@@ -85,6 +86,7 @@ namespace ExpressionBasis.Unity.EditorTools
             pinTolerance = EditorGUILayout.FloatField("Pin tolerance (× diagonal)", pinTolerance);
             EditorGUI.EndDisabledGroup();
             align = EditorGUILayout.Toggle("Align source to target", align);
+            closure = EditorGUILayout.Toggle("Close what the source closes (lids, lips)", closure);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             bool skinned = TargetResolver.SkinnedRendererOf(targetNeutral) != null && !ShapeList.IsObj(AssetDatabase.GetAssetPath(targetNeutral));
@@ -164,6 +166,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 Pin = pin,
                 PinTolerance = pinTolerance,
                 Align = align,
+                Closure = closure,
                 AcceptMarkers = acceptMarkers,
                 WriteObjs = writeObjs,
                 CreatePrefab = createPrefab,
@@ -210,7 +213,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 Markers = markers != null ? markers.ToMarkerSet() : null,
                 MarkersName = markers != null ? MarkersName(markers) : null,
                 AcceptMarkers = s.AcceptMarkers,
-                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align },
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align,
+                                                 Closure = s.Closure ? new ClosureOptions() : null },
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.
                 CorrespondenceCache = CorrespondenceCache.ForProject(),

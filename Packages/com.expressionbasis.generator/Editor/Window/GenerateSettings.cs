@@ -24,6 +24,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public double PinTolerance = 1e-6;
         /// <summary>The command line's alignment (off: --no-align).</summary>
         public bool Align = true;
+        /// <summary>The command line's closure (off: --no-closure): where a source expression brings
+        /// two surfaces into contact (lids, lips), the target's meet too.</summary>
+        public bool Closure = true;
         /// <summary>The command line's --accept-markers: use markers whose residual after their
         /// similarity alignment is above 10% of the target's diagonal (refused otherwise).</summary>
         public bool AcceptMarkers;
