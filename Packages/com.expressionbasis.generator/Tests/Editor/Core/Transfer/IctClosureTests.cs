@@ -167,6 +167,34 @@ namespace ExpressionBasis.Tests.Transfer
             Assert.That(same.Warnings, Has.None.Contains("pass through"));
         }
 
+        /// <summary>The cost on the whole head (26,719 vertices, 56 pieces, same topology, the
+        /// eyeballs forward as above): all 57 expressions, with and without closure (run by hand).</summary>
+        [Test, Explicit("timing only")]
+        public void TimeForAllExpressionsOnTheWholeHead()
+        {
+            var ict = SharedData.IctOrIgnore();
+            var neutral = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var target = neutral.Positions.ToArray();
+            for (int v = 21451; v <= 24590; v++) target[v] += new Vec3(0, 0, 0.4);
+            var names = Directory.GetFiles(ict, "*.obj").Select(Path.GetFileNameWithoutExtension)
+                                 .Where(n => !n.StartsWith("identity") && !n.StartsWith("generic")).OrderBy(n => n).ToList();
+            var all = names.Select(n => ObjMesh.Read(Path.Combine(ict, n + ".obj"), keepLayout: false).Positions).ToList();
+            foreach (var on in new[] { false, true, false, true })
+            {
+                var clock = Stopwatch.StartNew();
+                var result = DeformationTransfer.Run(new TransferInput
+                {
+                    SourceNeutral = neutral.Positions, SourceTriangles = neutral.Triangles, SourceShapes = all, ShapeNames = names,
+                    TargetNeutral = target, TargetTriangles = neutral.Triangles,
+                }, new TransferOptions { Closure = on ? new ClosureOptions() : null });
+                string detail = on ? $"; closure plan {result.Closure.PlanSeconds:F2} s, solve {result.Closure.SolveSeconds:F2} s, check {result.Closure.CheckSeconds:F2} s, " +
+                                     $"{result.Closure.RowCount} rows, shapes with constraints: " +
+                                     string.Join(", ", Enumerable.Range(0, names.Count).Where(e => result.Closure.ConstraintCounts[e] > 0).Select(e => $"{names[e]} {result.Closure.ConstraintCounts[e]}")) +
+                                     $"; warned: {string.Join(", ", result.Warnings.Where(w => w.Contains("pass through")).Select(w => w.Split(':')[0]))}" : "";
+                TestContext.WriteLine($"whole head, {all.Count} shapes, closure {on}: {clock.Elapsed.TotalSeconds:F2} s{detail}");
+            }
+        }
+
         /// <summary>The cost: all 57 expressions, with and without closure (run by hand).</summary>
         [Test, Explicit("timing only")]
         public void TimeForAllExpressions()
