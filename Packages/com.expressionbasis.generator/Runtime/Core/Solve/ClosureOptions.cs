@@ -17,6 +17,9 @@ namespace ExpressionBasis.Solve
         public double MinSurfaceRatio { get; set; } = 2;
         /// <summary>... the neutral distance in that rule capped at this (the path search stays local).</summary>
         public double SurfaceSearchCap { get; set; } = 0.02;
+        /// <summary>Pairs may join two connected pieces (off: both in one piece, as the lids and the
+        /// lips are on a face; the layers over it — lashes, occlusion — are not contacts).</summary>
+        public bool AcrossPieces { get; set; }
         /// <summary>A vertex that the shape moves by more than this can start a pair.</summary>
         public double MovedTolerance { get; set; } = 1e-4;
     }

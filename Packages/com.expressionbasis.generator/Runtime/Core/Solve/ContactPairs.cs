@@ -31,7 +31,10 @@ namespace ExpressionBasis.Solve
     /// at least <see cref="ClosureOptions.MinSurfaceRatio"/> × their neutral distance, the distance
     /// capped at <see cref="ClosureOptions.SurfaceSearchCap"/> × diagonal so that the search stays
     /// local (or there is no path: two pieces). Vertex normals do not tell the two apart on a face: the ICT eyelids'
-    /// margins, which meet in a blink, face the same way (dot up to 0.9). Each vertex is in at most
+    /// margins, which meet in a blink, face the same way (dot up to 0.9). Both vertices are in the
+    /// same connected piece unless <see cref="ClosureOptions.AcrossPieces"/>: the ICT head's layers
+    /// (lashes, eye occlusion, lacrimal fluid) lie close over the face and would count by the
+    /// thousand, while lids and lips are each one piece with the face. Each vertex is in at most
     /// one pair: the candidates are taken greedily, smallest ratio of shape to neutral distance first.
     /// </summary>
     public static class ContactPairs
@@ -54,6 +57,7 @@ namespace ExpressionBasis.Solve
             (int, int, int) Cell(Vec3 p) => ((int)Math.Floor(p.X / touch), (int)Math.Floor(p.Y / touch), (int)Math.Floor(p.Z / touch));
             var used = new bool[n];
             foreach (int t in triangles) used[t] = true;
+            var piece = options.AcrossPieces ? null : MeshAdjacency.Pieces(n, triangles, null, out _);
             for (int v = 0; v < n; v++)
             {
                 if (!used[v]) continue;
@@ -75,7 +79,7 @@ namespace ExpressionBasis.Solve
                     if (!grid.TryGetValue((cx + i, cy + j, cz + k), out var list)) continue;
                     foreach (int b in list)
                     {
-                        if (b == a) continue;
+                        if (b == a || (piece != null && piece[a] != piece[b])) continue;
                         double d1 = (shape[a] - shape[b]).Length;
                         if (d1 > touch) continue;
                         double d0 = (neutral[a] - neutral[b]).Length;

@@ -1,4 +1,5 @@
 using System;
+using System.Collections.Generic;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 
@@ -21,6 +22,9 @@ namespace ExpressionBasis.Solve
         readonly int _pieceCount;
         readonly bool[][] _allowed;
         readonly TriangleTree _before;
+        readonly object _lock = new object();
+        readonly Dictionary<int, SurfacePoint> _nearest = new Dictionary<int, SurfacePoint>(); // per vertex, in the neutral
+        readonly double[] _radius; // the radius each _nearest entry was searched with
 
         /// <summary><paramref name="piece"/>: each vertex's piece (−1: none).</summary>
         public PassThrough(Vec3[] neutral, int[] triangles, int[] piece, int pieceCount)
@@ -44,6 +48,23 @@ namespace ExpressionBasis.Solve
                 for (int q = 0; q < pieceCount; q++) _allowed[p][q] = q != p;
             }
             if (pieceCount >= 2) _before = new TriangleTree(neutral, triangles, _use);
+            _radius = new double[neutral.Length];
+        }
+
+        /// <summary>The vertex's closest point on another piece in the neutral within
+        /// <paramref name="radius"/>, searched once per vertex (with the largest radius asked so
+        /// far) for all shapes.</summary>
+        SurfacePoint Nearest(int v, double radius)
+        {
+            lock (_lock)
+                if (_radius[v] >= radius && _nearest.TryGetValue(v, out var known))
+                    return known.Found && known.Distance < radius ? known : new SurfacePoint { Triangle = -1 };
+            var hit = _before.Closest(_neutral[v], Vec3.Zero, 2 * radius, _trianglePiece, _allowed[_piece[v]]);
+            lock (_lock)
+            {
+                if (2 * radius > _radius[v]) { _radius[v] = 2 * radius; _nearest[v] = hit; }
+            }
+            return hit.Found && hit.Distance < radius ? hit : new SurfacePoint { Triangle = -1 };
         }
 
         /// <summary>The vertices of <paramref name="shape"/> that pass through another piece's
@@ -62,7 +83,7 @@ namespace ExpressionBasis.Solve
                 double moved = (shape[v] - _neutral[v]).Length;
                 if (!(moved > moveTolerance)) continue;
                 double radius = 2 * moved;
-                var h0 = _before.Closest(_neutral[v], Vec3.Zero, radius, _trianglePiece, _allowed[p]);
+                var h0 = Nearest(v, radius);
                 if (!h0.Found || !(Side(_before, h0, _neutral[v]) > 0)) continue;
                 after ??= new TriangleTree(shape, _triangles, _use);
                 var h1 = after.Closest(shape[v], Vec3.Zero, radius, _trianglePiece, _allowed[p]);
