@@ -22,8 +22,9 @@ namespace ExpressionBasis.Solve
         public double SolveSeconds { get; set; }
         /// <summary>Per shape with constraints: target vertices that pass through another piece's
         /// surface (<see cref="PassThrough"/>) where the template's vertices they sit on do not, and
-        /// the template's own count of such vertices (the ICT head's layers — lashes, occlusion
-        /// — pass through each other in a blink); 0 for the other shapes.</summary>
+        /// how many of the source vertices those target vertices sit on do pass through in the
+        /// template too (the ICT head's layers — lashes, occlusion — pass through each other in a
+        /// blink); 0 for the other shapes.</summary>
         public int[] PassThroughTarget { get; set; }
         public int[] PassThroughTemplate { get; set; }
         public double CheckSeconds { get; set; }
@@ -262,8 +263,14 @@ namespace ExpressionBasis.Solve
                         var piece = MeshAdjacency.Pieces(input.SourceNeutral.Length, input.SourceTriangles, sourceUsed, out int pieces);
                         onSource = new PassThrough(input.SourceNeutral, input.SourceTriangles, piece, pieces);
                     }
-                var template = onSource.Flags(input.SourceShapes[e], options.MovedTolerance * sourceDiagonal, strict: false);
-                int count = 0, templateCount = 0;
+                // The template only where a flagged target vertex sits on the source.
+                var sample = new HashSet<int>();
+                for (int v = 0; v < target.Length; v++)
+                    if (target[v])
+                        for (int k = vertices.Start[v]; k < vertices.Start[v + 1]; k++)
+                            if (vertices.Weight[k] > 0) sample.Add(vertices.SourceVertex[k]);
+                var template = onSource.Flags(input.SourceShapes[e], options.MovedTolerance * sourceDiagonal, strict: false, new List<int>(sample));
+                int count = 0, templateCount = 0; // the template's among the sampled vertices
                 if (template != null) foreach (bool f in template) if (f) templateCount++;
                 for (int v = 0; v < target.Length; v++)
                 {

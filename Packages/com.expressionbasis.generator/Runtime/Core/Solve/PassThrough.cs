@@ -20,10 +20,9 @@ namespace ExpressionBasis.Solve
         readonly int[] _triangles, _piece, _trianglePiece;
         readonly bool[] _use;
         readonly int _pieceCount;
-        readonly bool[][] _allowed;
-        readonly TriangleTree _before;
+        readonly PieceTrees _before;
         readonly object _lock = new object();
-        readonly Dictionary<int, SurfacePoint> _nearest = new Dictionary<int, SurfacePoint>(); // per vertex, in the neutral
+        readonly Dictionary<int, (SurfacePoint hit, TriangleTree tree)> _nearest = new Dictionary<int, (SurfacePoint, TriangleTree)>(); // per vertex, in the neutral
         readonly double[] _radius; // the radius each _nearest entry was searched with
 
         /// <summary><paramref name="piece"/>: each vertex's piece (−1: none).</summary>
@@ -41,55 +40,52 @@ namespace ExpressionBasis.Solve
                 _trianglePiece[t] = piece[triangles[3 * t]];
                 _use[t] = _trianglePiece[t] >= 0;
             }
-            _allowed = new bool[pieceCount][];
-            for (int p = 0; p < pieceCount; p++)
-            {
-                _allowed[p] = new bool[pieceCount];
-                for (int q = 0; q < pieceCount; q++) _allowed[p][q] = q != p;
-            }
-            if (pieceCount >= 2) _before = new TriangleTree(neutral, triangles, _use);
+            if (pieceCount >= 2) _before = new PieceTrees(neutral, triangles, _trianglePiece, pieceCount);
             _radius = new double[neutral.Length];
         }
 
         /// <summary>The vertex's closest point on another piece in the neutral within
         /// <paramref name="radius"/>, searched once per vertex (with the largest radius asked so
         /// far) for all shapes.</summary>
-        SurfacePoint Nearest(int v, double radius)
+        (SurfacePoint hit, TriangleTree tree) Nearest(int v, double radius)
         {
             lock (_lock)
                 if (_radius[v] >= radius && _nearest.TryGetValue(v, out var known))
-                    return known.Found && known.Distance < radius ? known : new SurfacePoint { Triangle = -1 };
-            var hit = _before.Closest(_neutral[v], Vec3.Zero, 2 * radius, _trianglePiece, _allowed[_piece[v]]);
+                    return known.hit.Found && known.hit.Distance < radius ? known : (new SurfacePoint { Triangle = -1 }, null);
+            var found = _before.Closest(_neutral[v], 2 * radius, _piece[v]);
             lock (_lock)
             {
-                if (2 * radius > _radius[v]) { _radius[v] = 2 * radius; _nearest[v] = hit; }
+                if (2 * radius > _radius[v]) { _radius[v] = 2 * radius; _nearest[v] = found; }
             }
-            return hit.Found && hit.Distance < radius ? hit : new SurfacePoint { Triangle = -1 };
+            return found.hit.Found && found.hit.Distance < radius ? found : (new SurfacePoint { Triangle = -1 }, null);
         }
 
         /// <summary>The vertices of <paramref name="shape"/> that pass through another piece's
         /// surface (null when none can: fewer than two pieces, or nothing moves). Strict: clearly
         /// behind it, by 2% of the vertex's displacement; loose (to compare with): not clearly in
-        /// front, so that round-off on a vertex that touches the surface is not a difference.</summary>
-        public bool[] Flags(Vec3[] shape, double moveTolerance, bool strict)
+        /// front, so that round-off on a vertex that touches the surface is not a difference.
+        /// <paramref name="only"/>: check these vertices only (null: all).</summary>
+        public bool[] Flags(Vec3[] shape, double moveTolerance, bool strict, IReadOnlyList<int> only = null)
         {
             if (_before == null) return null;
-            TriangleTree after = null;
+            PieceTrees after = null;
             bool[] flags = null;
-            for (int v = 0; v < _neutral.Length; v++)
+            int count = only?.Count ?? _neutral.Length;
+            for (int i = 0; i < count; i++)
             {
+                int v = only != null ? only[i] : i;
                 int p = _piece[v];
                 if (p < 0) continue;
                 double moved = (shape[v] - _neutral[v]).Length;
                 if (!(moved > moveTolerance)) continue;
                 double radius = 2 * moved;
-                var h0 = Nearest(v, radius);
-                if (!h0.Found || !(Side(_before, h0, _neutral[v]) > 0)) continue;
-                after ??= new TriangleTree(shape, _triangles, _use);
-                var h1 = after.Closest(shape[v], Vec3.Zero, radius, _trianglePiece, _allowed[p]);
+                var (h0, t0) = Nearest(v, radius);
+                if (!h0.Found || !(Side(t0, h0, _neutral[v]) > 0)) continue;
+                after ??= new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount);
+                var (h1, t1) = after.Closest(shape[v], radius, p);
                 if (!h1.Found) continue;
                 var d = shape[v] - h1.Point;
-                double behind = -Vec3.Dot(d, after.Normal(h1.Triangle)); // > 0 behind the surface
+                double behind = -Vec3.Dot(d, t1.Normal(h1.Triangle)); // > 0 behind the surface
                 bool through = strict ? behind > 0.02 * moved && behind >= 0.5 * d.Length : behind > -0.02 * moved;
                 if (through) (flags ??= new bool[_neutral.Length])[v] = true;
             }
@@ -103,6 +99,71 @@ namespace ExpressionBasis.Solve
             double s = Vec3.Dot(d, tree.Normal(hit.Triangle));
             if (!(Math.Abs(s) >= 0.5 * d.Length) || d.Length == 0) return 0;
             return s > 0 ? 1 : -1;
+        }
+    }
+
+    /// <summary>One closest-point tree per piece, built when first asked, with the pieces' boxes:
+    /// "the nearest point on another piece" opens only the trees of pieces within reach, rather
+    /// than one tree whose boxes are full of the query's own piece.</summary>
+    sealed class PieceTrees
+    {
+        readonly Vec3[] _p;
+        readonly int[] _triangles, _trianglePiece;
+        readonly Vec3[] _min, _max;
+        readonly TriangleTree[] _trees;
+
+        public PieceTrees(Vec3[] positions, int[] triangles, int[] trianglePiece, int pieceCount)
+        {
+            _p = positions;
+            _triangles = triangles;
+            _trianglePiece = trianglePiece;
+            _trees = new TriangleTree[pieceCount];
+            _min = new Vec3[pieceCount];
+            _max = new Vec3[pieceCount];
+            var seen = new bool[pieceCount];
+            for (int t = 0; t < trianglePiece.Length; t++)
+            {
+                int q = trianglePiece[t];
+                if (q < 0) continue;
+                for (int k = 0; k < 3; k++)
+                {
+                    var x = positions[triangles[3 * t + k]];
+                    if (!seen[q]) { _min[q] = _max[q] = x; seen[q] = true; }
+                    else { _min[q] = Vec3.Min(_min[q], x); _max[q] = Vec3.Max(_max[q], x); }
+                }
+            }
+            for (int q = 0; q < pieceCount; q++) if (!seen[q]) _min[q] = _max[q] = new Vec3(double.NaN, double.NaN, double.NaN);
+        }
+
+        TriangleTree Tree(int q)
+        {
+            lock (_trees)
+            {
+                if (_trees[q] != null) return _trees[q];
+                var use = new bool[_trianglePiece.Length];
+                for (int t = 0; t < use.Length; t++) use[t] = _trianglePiece[t] == q;
+                return _trees[q] = new TriangleTree(_p, _triangles, use);
+            }
+        }
+
+        /// <summary>The closest point within <paramref name="radius"/> on a piece other than
+        /// <paramref name="exclude"/>, and the tree it is on (for its normal).</summary>
+        public (SurfacePoint hit, TriangleTree tree) Closest(Vec3 query, double radius, int exclude)
+        {
+            var best = new SurfacePoint { Triangle = -1, Distance = radius };
+            TriangleTree bestTree = null;
+            for (int q = 0; q < _trees.Length; q++)
+            {
+                if (q == exclude || double.IsNaN(_min[q].X)) continue;
+                double dx = Math.Max(0, Math.Max(_min[q].X - query.X, query.X - _max[q].X));
+                double dy = Math.Max(0, Math.Max(_min[q].Y - query.Y, query.Y - _max[q].Y));
+                double dz = Math.Max(0, Math.Max(_min[q].Z - query.Z, query.Z - _max[q].Z));
+                if (dx * dx + dy * dy + dz * dz >= best.Distance * best.Distance) continue;
+                var tree = Tree(q);
+                var hit = tree.Closest(query, Vec3.Zero, best.Distance);
+                if (hit.Found && hit.Distance < best.Distance) { best = hit; bestTree = tree; }
+            }
+            return (best, bestTree);
         }
     }
 }
