@@ -140,9 +140,12 @@ namespace ExpressionBasis.Solve
             lock (_trees)
             {
                 if (_trees[q] != null) return _trees[q];
-                var use = new bool[_trianglePiece.Length];
-                for (int t = 0; t < use.Length; t++) use[t] = _trianglePiece[t] == q;
-                return _trees[q] = new TriangleTree(_p, _triangles, use);
+                // The piece's own triangles only (hits are indices into this list; only their
+                // normals are used, from the same tree).
+                var own = new List<int>();
+                for (int t = 0; t < _trianglePiece.Length; t++)
+                    if (_trianglePiece[t] == q) { own.Add(_triangles[3 * t]); own.Add(_triangles[3 * t + 1]); own.Add(_triangles[3 * t + 2]); }
+                return _trees[q] = new TriangleTree(_p, own.ToArray());
             }
         }
 
