@@ -77,6 +77,7 @@ option works as on the command line.";
                 OutputFolder = o.UnityOutput.Replace('\\', '/').TrimEnd('/'),
                 Pin = q.Transfer.Pin,
                 Locality = q.Transfer.Locality,
+                Closure = q.Transfer.Closure != null,
                 CreatePrefab = o.Prefab,
                 AddToScene = false,
             };

@@ -21,6 +21,7 @@ namespace ExpressionBasis.Unity.EditorTools
         [SerializeField] Object targetNeutral;
         [SerializeField] CorrespondenceMarkers markers;
         [SerializeField] bool pin = true;
+        [SerializeField] bool closure = true;
         [SerializeField] float pinTolerance = 1e-6f;
         [SerializeField] bool align = true;
         [SerializeField] bool locality = true;
@@ -99,6 +100,7 @@ namespace ExpressionBasis.Unity.EditorTools
             followUnmatched = EditorGUILayout.Toggle("Unmarked target pieces follow the face", followUnmatched);
             // Off: --no-locality. On, a vertex whose template region is still stays still.
             locality = EditorGUILayout.Toggle("Move only where the template moves", locality);
+            closure = EditorGUILayout.Toggle("Close what the source closes (lids, lips)", closure);
             outputFolder = EditorGUILayout.TextField("Output folder", outputFolder);
             writeObjs = EditorGUILayout.Toggle("Also write one OBJ per expression", writeObjs);
             // "Assign" only for a renderer in a scene: changes to an imported model are not kept.
@@ -184,6 +186,7 @@ namespace ExpressionBasis.Unity.EditorTools
                 PinTolerance = pinTolerance,
                 Align = align,
                 Locality = locality,
+                Closure = closure,
                 AcceptMarkers = acceptMarkers,
                 RequireAllPieces = requireAllPieces,
                 UnmatchedPieces = followUnmatched ? UnmatchedPieceMotion.Follow : UnmatchedPieceMotion.Stay,
@@ -236,7 +239,8 @@ namespace ExpressionBasis.Unity.EditorTools
                 // Made through the AssetDatabase on this thread before the worker writes OBJs into it.
                 OutputFolder = plan != null ? s.OutputFolder : null,
                 AcceptMarkers = s.AcceptMarkers,
-                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, UnmatchedPieces = s.UnmatchedPieces, Locality = s.Locality },
+                Transfer = new TransferOptions { Pin = s.Pin, PinTolerance = s.PinTolerance, Align = s.Align, UnmatchedPieces = s.UnmatchedPieces, Locality = s.Locality,
+                                                 Closure = s.Closure ? new ClosureOptions() : null },
                 RequireAllPieces = s.RequireAllPieces,
                 ObjOutputFiles = plan != null ? plan.ObjPaths.Select(Path.GetFullPath).ToList() : new List<string>(),
                 // Library/ExpressionBasis/Maps: the correspondence is computed once per meshes and markers.

@@ -26,6 +26,9 @@ namespace ExpressionBasis.Unity.EditorTools
         public bool Align = true;
         /// <summary>Locality: each shape moves only where the template's moves (off: --no-locality).</summary>
         public bool Locality = true;
+        /// <summary>The command line's closure (off: --no-closure): where a source expression brings
+        /// two surfaces into contact (lids, lips), the target's meet too.</summary>
+        public bool Closure = true;
         /// <summary>The command line's --accept-markers: use markers whose residual after their
         /// similarity alignment is above 10% of the target's diagonal (refused otherwise).</summary>
         public bool AcceptMarkers;

@@ -131,6 +131,19 @@ namespace ExpressionBasis.Solve
             system.SolveInPlace(columns, options.Threads);
             Phase("solve");
 
+            // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
+            // equality constraints on the same factorization. Off when options.Closure is null.
+            Closure closure = null;
+            if (options.Closure != null)
+            {
+                progress?.Invoke("closure", 0);
+                closure = Closure.Plan(input, options.Closure, align, sourceDiagonal, usedTriangle, parallel);
+                closure.Apply(system, normal, columns, fixedPositions, parallel);
+                result.Closure = closure.Report;
+                Phase("closure");
+            }
+            // ---- end closure
+
             // Assemble the outputs and measure them.
             result.Shapes = new Vec3[shapeCount][];
             result.Statistics = new ShapeStatistics[shapeCount];
@@ -167,6 +180,13 @@ namespace ExpressionBasis.Solve
                 result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
             });
             Phase("measure");
+            // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
+            if (closure != null)
+            {
+                closure.CheckPassThrough(result, input, fixedVertices, vertices, frames.Valid, options.Closure, sourceDiagonal, targetDiagonal, parallel);
+                Phase("closure check");
+            }
+            // ---- end closure
             return result;
         }
 

@@ -35,6 +35,10 @@ namespace ExpressionBasis.Solve
         /// shape's largest motion, the output is the solve's; smoothstep in between.</summary>
         public double LocalityFull { get; set; } = 0.05;
 
+        /// <summary>Closure (issue 8, Closure.cs): where a source shape brings two surfaces into
+        /// contact, the corresponding target points meet. Null turns it off.</summary>
+        public ClosureOptions Closure { get; set; } = new ClosureOptions();
+
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
     }
