@@ -61,6 +61,22 @@ namespace ExpressionBasis.Solve
             _shapeOffsets = new Vec3[shapeCount][];
         }
 
+        /// <summary>Source vertices of the triangles M pairs with the target; null for the same
+        /// topology (every vertex is its own partner).</summary>
+        static bool[] TransferredSourceVertices(TransferInput input)
+        {
+            if (input.Map == null || input.Map.IsIdentity) return null;
+            var used = new bool[input.SourceNeutral.Length];
+            var t = input.SourceTriangles;
+            foreach (int s in input.Map.Source)
+            {
+                used[t[3 * s]] = true;
+                used[t[3 * s + 1]] = true;
+                used[t[3 * s + 2]] = true;
+            }
+            return used;
+        }
+
         /// <summary>Finds the contact pairs of every shape and maps them onto the target.</summary>
         public static Closure Plan(TransferInput input, ClosureOptions options, SimilarityTransform align, double sourceDiagonal,
                                    bool[] usedTargetTriangle, ParallelOptions parallel)
@@ -70,8 +86,16 @@ namespace ExpressionBasis.Solve
             var source = input.SourceNeutral;
             var closure = new Closure(shapes.Count);
             var pairs = new List<ContactPair>[shapes.Count];
+            // Only the source pieces that are transferred (a triangle of theirs is in M) can close
+            // anything on the target: a left-out piece (teeth, eyeballs, lashes without markers) has
+            // no place there, and its contacts mapped to the nearest target surface would pull the face.
+            var transferred = TransferredSourceVertices(input);
             Parallel.For(0, shapes.Count, parallel, e =>
-                pairs[e] = ContactPairs.Find(source, shapes[e], input.SourceTriangles, options, sourceDiagonal));
+            {
+                var found = ContactPairs.Find(source, shapes[e], input.SourceTriangles, options, sourceDiagonal);
+                if (transferred != null) found.RemoveAll(p => !transferred[p.A] || !transferred[p.B]);
+                pairs[e] = found;
+            });
             closure.Report.Pairs = pairs;
             closure.Report.ConstraintCounts = new int[shapes.Count];
 

@@ -155,7 +155,6 @@ namespace ExpressionBasis.Solve
                     int c = normal.Column[v];
                     if (c >= 0) x[v] = new Vec3(columns[3 * e][c], columns[3 * e + 1][c], columns[3 * e + 2][c]);
                 }
-                follow?.Apply(target, x);
                 result.Shapes[e] = x;
             });
             Phase("assemble");
@@ -164,8 +163,14 @@ namespace ExpressionBasis.Solve
             if (options.Locality)
             {
                 progress?.Invoke("locality", 0);
+                // Every held vertex stays as the solve left it: pinned ones, those beyond the
+                // template's reach and pieces without a counterpart (which follow below, or stay).
                 var pinned = new bool[nT];
-                for (int v = 0; v < nT; v++) pinned[v] = fixedVertices.Kind[v] == FixedKind.Pinned;
+                for (int v = 0; v < nT; v++)
+                {
+                    var kind = fixedVertices.Kind[v];
+                    pinned[v] = kind == FixedKind.Pinned || kind == FixedKind.Uncovered || kind == FixedKind.Unmatched;
+                }
                 var locality = new Locality(target, input.TargetTriangles, source, shapes, vertices, align,
                                             fixedVertices.Piece, fixedVertices.ComponentCount, pinned,
                                             alignedSource, input.DeformedSource ?? target, input.SourceTriangles, map, weight,
@@ -174,6 +179,9 @@ namespace ExpressionBasis.Solve
                 Phase("locality");
             }
             // ---- end locality ----
+
+            // Pieces without a counterpart follow the surface nearest to them, as it finally moves.
+            if (follow != null) Parallel.For(0, shapeCount, parallel, e => follow.Apply(target, result.Shapes[e]));
 
             Parallel.For(0, shapeCount, parallel, e =>
             {
