@@ -90,9 +90,10 @@ namespace ExpressionBasis.Solve
             // anything on the target: a left-out piece (teeth, eyeballs, lashes without markers) has
             // no place there, and its contacts mapped to the nearest target surface would pull the face.
             var transferred = TransferredSourceVertices(input);
+            var search = new ContactSearch(source, input.SourceTriangles, options);
             Parallel.For(0, shapes.Count, parallel, e =>
             {
-                var found = ContactPairs.Find(source, shapes[e], input.SourceTriangles, options, sourceDiagonal);
+                var found = search.Find(shapes[e], sourceDiagonal);
                 if (transferred != null) found.RemoveAll(p => !transferred[p.A] || !transferred[p.B]);
                 pairs[e] = found;
             });

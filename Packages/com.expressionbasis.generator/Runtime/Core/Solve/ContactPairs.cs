@@ -39,74 +39,12 @@ namespace ExpressionBasis.Solve
     /// </summary>
     public static class ContactPairs
     {
-        public static List<ContactPair> Find(Vec3[] neutral, Vec3[] shape, int[] triangles, ClosureOptions options, double diagonal)
-        {
-            var result = new List<ContactPair>();
-            int n = neutral.Length;
-            if (n == 0 || !(diagonal > 0)) return result;
-            double apart = options.MinNeutralGap * diagonal;
-            double touch = options.ContactTolerance * diagonal;
-            double moved2 = Math.Pow(options.MovedTolerance * diagonal, 2);
-            // Only the vertices a shape moves can start a pair; b may be still.
-            var moving = new List<int>();
-            for (int v = 0; v < n; v++) if ((shape[v] - neutral[v]).LengthSquared > moved2) moving.Add(v);
-            if (moving.Count == 0) return result;
+        /// <summary>The contact pairs of one shape (for many shapes of one neutral, make one
+        /// <see cref="ContactSearch"/> and call its <see cref="ContactSearch.Find"/>).</summary>
+        public static List<ContactPair> Find(Vec3[] neutral, Vec3[] shape, int[] triangles, ClosureOptions options, double diagonal) =>
+            new ContactSearch(neutral, triangles, options).Find(shape, diagonal);
 
-            // Hash grid of cell size `touch` over the shape's vertices.
-            var grid = new Dictionary<(int, int, int), List<int>>();
-            (int, int, int) Cell(Vec3 p) => ((int)Math.Floor(p.X / touch), (int)Math.Floor(p.Y / touch), (int)Math.Floor(p.Z / touch));
-            var used = new bool[n];
-            foreach (int t in triangles) used[t] = true;
-            var piece = options.AcrossPieces ? null : MeshAdjacency.Pieces(n, triangles, null, out _);
-            for (int v = 0; v < n; v++)
-            {
-                if (!used[v]) continue;
-                var c = Cell(shape[v]);
-                if (!grid.TryGetValue(c, out var list)) grid[c] = list = new List<int>();
-                list.Add(v);
-            }
-
-            var candidates = new List<ContactPair>();
-            var seen = new HashSet<long>();
-            foreach (int a in moving)
-            {
-                if (!used[a]) continue;
-                var (cx, cy, cz) = Cell(shape[a]);
-                for (int i = -1; i <= 1; i++)
-                for (int j = -1; j <= 1; j++)
-                for (int k = -1; k <= 1; k++)
-                {
-                    if (!grid.TryGetValue((cx + i, cy + j, cz + k), out var list)) continue;
-                    foreach (int b in list)
-                    {
-                        if (b == a || (piece != null && piece[a] != piece[b])) continue;
-                        double d1 = (shape[a] - shape[b]).Length;
-                        if (d1 > touch) continue;
-                        double d0 = (neutral[a] - neutral[b]).Length;
-                        if (!(d0 > apart) || d1 > options.MaxGapRatio * d0) continue;
-                        long key = a < b ? ((long)a << 32) | (uint)b : ((long)b << 32) | (uint)a;
-                        if (!seen.Add(key)) continue;
-                        candidates.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
-                    }
-                }
-            }
-            candidates.Sort((p, q) => (p.ShapeDistance / p.NeutralDistance).CompareTo(q.ShapeDistance / q.NeutralDistance));
-            var taken = new bool[n];
-            List<int>[] neighbours = null;
-            foreach (var p in candidates)
-            {
-                if (taken[p.A] || taken[p.B]) continue;
-                neighbours ??= VertexNeighbours(n, triangles);
-                double limit = options.MinSurfaceRatio * Math.Min(p.NeutralDistance, options.SurfaceSearchCap * diagonal);
-                if (SurfacePathShorter(neutral, neighbours, p.A, p.B, limit)) continue;
-                taken[p.A] = taken[p.B] = true;
-                result.Add(p);
-            }
-            result.Sort((p, q) => p.A != q.A ? p.A.CompareTo(q.A) : p.B.CompareTo(q.B));
-            return result;
-        }
-
-        static List<int>[] VertexNeighbours(int n, int[] triangles)
+        internal static List<int>[] VertexNeighbours(int n, int[] triangles)
         {
             var lists = new List<int>[n];
             for (int v = 0; v < n; v++) lists[v] = new List<int>(6);
@@ -123,7 +61,7 @@ namespace ExpressionBasis.Solve
         /// <summary>Whether a path along the mesh's edges from a to b is shorter than
         /// <paramref name="limit"/>: A* with the straight-line distance to b as the estimate, so
         /// only the ellipsoid of paths under the limit is searched.</summary>
-        static bool SurfacePathShorter(Vec3[] p, List<int>[] neighbours, int a, int b, double limit)
+        internal static bool SurfacePathShorter(Vec3[] p, List<int>[] neighbours, int a, int b, double limit)
         {
             var g = new Dictionary<int, double> { [a] = 0 };
             var heap = new List<(double f, int v)> { ((p[a] - p[b]).Length, a) };
@@ -170,6 +108,93 @@ namespace ExpressionBasis.Solve
                 }
             }
             return false;
+        }
+    }
+
+    /// <summary>What <see cref="ContactPairs"/> needs of the neutral mesh, worked out once for all
+    /// of its shapes (which vertices triangles use, the pieces, the edge neighbours); then
+    /// <see cref="Find"/> per shape, safe to call from several threads at once.</summary>
+    public sealed class ContactSearch
+    {
+        readonly Vec3[] neutral;
+        readonly int[] triangles;
+        readonly ClosureOptions options;
+        readonly bool[] used;
+        readonly int[] piece;
+        readonly Lazy<List<int>[]> neighbourLists;
+
+        public ContactSearch(Vec3[] neutral, int[] triangles, ClosureOptions options)
+        {
+            this.neutral = neutral;
+            this.triangles = triangles;
+            this.options = options;
+            used = new bool[neutral.Length];
+            foreach (int t in triangles) used[t] = true;
+            piece = options.AcrossPieces ? null : MeshAdjacency.Pieces(neutral.Length, triangles, null, out _);
+            neighbourLists = new Lazy<List<int>[]>(() => ContactPairs.VertexNeighbours(neutral.Length, triangles));
+        }
+
+        public List<ContactPair> Find(Vec3[] shape, double diagonal)
+        {
+            var result = new List<ContactPair>();
+            int n = neutral.Length;
+            if (n == 0 || !(diagonal > 0)) return result;
+            double apart = options.MinNeutralGap * diagonal;
+            double touch = options.ContactTolerance * diagonal;
+            double moved2 = Math.Pow(options.MovedTolerance * diagonal, 2);
+            // Only the vertices a shape moves can start a pair; b may be still.
+            var moving = new List<int>();
+            for (int v = 0; v < n; v++) if ((shape[v] - neutral[v]).LengthSquared > moved2) moving.Add(v);
+            if (moving.Count == 0) return result;
+
+            // Hash grid of cell size `touch` over the shape's vertices.
+            var grid = new Dictionary<(int, int, int), List<int>>();
+            (int, int, int) Cell(Vec3 p) => ((int)Math.Floor(p.X / touch), (int)Math.Floor(p.Y / touch), (int)Math.Floor(p.Z / touch));
+            for (int v = 0; v < n; v++)
+            {
+                if (!used[v]) continue;
+                var c = Cell(shape[v]);
+                if (!grid.TryGetValue(c, out var list)) grid[c] = list = new List<int>();
+                list.Add(v);
+            }
+
+            var candidates = new List<ContactPair>();
+            var seen = new HashSet<long>();
+            foreach (int a in moving)
+            {
+                if (!used[a]) continue;
+                var (cx, cy, cz) = Cell(shape[a]);
+                for (int i = -1; i <= 1; i++)
+                for (int j = -1; j <= 1; j++)
+                for (int k = -1; k <= 1; k++)
+                {
+                    if (!grid.TryGetValue((cx + i, cy + j, cz + k), out var list)) continue;
+                    foreach (int b in list)
+                    {
+                        if (b == a || (piece != null && piece[a] != piece[b])) continue;
+                        double d1 = (shape[a] - shape[b]).Length;
+                        if (d1 > touch) continue;
+                        double d0 = (neutral[a] - neutral[b]).Length;
+                        if (!(d0 > apart) || d1 > options.MaxGapRatio * d0) continue;
+                        long key = a < b ? ((long)a << 32) | (uint)b : ((long)b << 32) | (uint)a;
+                        if (!seen.Add(key)) continue;
+                        candidates.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
+                    }
+                }
+            }
+            candidates.Sort((p, q) => (p.ShapeDistance / p.NeutralDistance).CompareTo(q.ShapeDistance / q.NeutralDistance));
+            var taken = new bool[n];
+            foreach (var p in candidates)
+            {
+                if (taken[p.A] || taken[p.B]) continue;
+                var neighbours = neighbourLists.Value;
+                double limit = options.MinSurfaceRatio * Math.Min(p.NeutralDistance, options.SurfaceSearchCap * diagonal);
+                if (ContactPairs.SurfacePathShorter(neutral, neighbours, p.A, p.B, limit)) continue;
+                taken[p.A] = taken[p.B] = true;
+                result.Add(p);
+            }
+            result.Sort((p, q) => p.A != q.A ? p.A.CompareTo(q.A) : p.B.CompareTo(q.B));
+            return result;
         }
     }
 }
