@@ -287,13 +287,9 @@ namespace ExpressionBasis.Solve
         /// <summary>
         /// For each anchor or isolated vertex, the deformation F from the aligned source neutral to
         /// the target, so that the vertex's displacement is F times the source's aligned
-        /// displacement and a scaled target gets scaled motion. F is the linear part of the affine
-        /// map that best takes the source onto the target over the vertex's whole piece, in the
-        /// frames of equation (1): F = argmin Σ wₚ ‖F V_s − V′_s‖²_F over the used pairs whose
-        /// target triangle is in the piece, that is F = (Σ wₚ V′_s V_sᵀ)(Σ wₚ V_s V_sᵀ)⁻¹, with V_s
-        /// the aligned source triangle's frame, V′_s the same triangle deformed onto the target
-        /// (with the same topology, the target itself; across topologies the correspondence's fit,
-        /// so that triangles of other sizes do not read as a scale) and wₚ the pairs' weights.
+        /// displacement and a scaled target gets scaled motion. F is the piece's best affine fit
+        /// (<see cref="PieceDeformation.PerPiece"/>; across topologies against the correspondence's
+        /// fit, so that triangles of other sizes do not read as a scale).
         /// It was the mean of V′V⁻¹ over the anchor's own triangles, which let one thin triangle there
         /// (its V′V⁻¹ scales the normal by the square root of its area ratio) or the neighbours its
         /// apex distorts move the whole piece, by 20% of the largest displacement at a sine of
@@ -309,28 +305,12 @@ namespace ExpressionBasis.Solve
             var result = new Mat3[moving.Length];
             if (moving.Length == 0) return result;
             int pieces = fixedVertices.ComponentCount; // index `pieces`: every piece together
-            var cross = new Mat3[pieces + 1];
-            var gram = new Mat3[pieces + 1];
-            for (int p = 0; p < map.Count; p++)
-            {
-                double w = weight[p];
-                if (!(w > 0)) continue;
-                int s = map.Source[p];
-                int r = fixedVertices.Piece[targetTriangles[3 * map.Target[p]]];
-                var v = SourceGradient.Frame(alignedSource, sourceTriangles, s);
-                var vt = v.Transpose();
-                var c = w * (SourceGradient.Frame(deformedSource, sourceTriangles, s) * vt);
-                var g = w * (v * vt);
-                cross[r] += c;
-                gram[r] += g;
-                cross[pieces] += c;
-                gram[pieces] += g;
-            }
+            var f = PieceDeformation.PerPiece(fixedVertices.Piece, pieces, targetTriangles, alignedSource, deformedSource,
+                                              sourceTriangles, map, weight);
             for (int i = 0; i < moving.Length; i++)
             {
                 int r = fixedVertices.Piece[moving[i]];
-                if (r < 0) r = pieces;
-                result[i] = gram[r].TryInvert(out var inv) ? cross[r] * inv : Mat3.Identity;
+                result[i] = f[r < 0 ? pieces : r];
             }
             return result;
         }

@@ -77,38 +77,7 @@ namespace ExpressionBasis.Solve
             _area = VertexAreas(target, targetTriangles);
             _still = still;
             _full = Math.Max(full, still);
-            _deformation = PieceDeformations(piece, pieces, targetTriangles, alignedSource, deformedSource, sourceTriangles, map, weight);
-        }
-
-        /// <summary>
-        /// Per piece (index <paramref name="pieces"/>: all of them, for isolated vertices), the
-        /// linear map F that best takes the aligned source onto the target over the piece's pairs,
-        /// F = (Σ w V′ Vᵀ)(Σ w V Vᵀ)⁻¹ in the frames of equation (1): the fit the anchors move by
-        /// (DeformationTransfer.LocalDeformations), per piece.
-        /// </summary>
-        static Mat3[] PieceDeformations(int[] piece, int pieces, int[] targetTriangles, Vec3[] alignedSource, Vec3[] deformedSource,
-                                        int[] sourceTriangles, TriangleMap map, double[] weight)
-        {
-            var cross = new Mat3[pieces + 1];
-            var gram = new Mat3[pieces + 1];
-            for (int p = 0; p < map.Count; p++)
-            {
-                double w = weight[p];
-                if (!(w > 0)) continue;
-                int s = map.Source[p];
-                int r = piece[targetTriangles[3 * map.Target[p]]];
-                var v = Gradients.SourceGradient.Frame(alignedSource, sourceTriangles, s);
-                var vt = v.Transpose();
-                var c = w * (Gradients.SourceGradient.Frame(deformedSource, sourceTriangles, s) * vt);
-                var g = w * (v * vt);
-                if (r >= 0) { cross[r] += c; gram[r] += g; }
-                cross[pieces] += c;
-                gram[pieces] += g;
-            }
-            var f = new Mat3[pieces + 1];
-            for (int r = 0; r <= pieces; r++)
-                f[r] = gram[r].TryInvert(out var inv) ? cross[r] * inv : Mat3.Identity;
-            return f;
+            _deformation = PieceDeformation.PerPiece(piece, pieces, targetTriangles, alignedSource, deformedSource, sourceTriangles, map, weight);
         }
 
         /// <summary>The template's motion at every target vertex for shape <paramref name="e"/>,
