@@ -311,8 +311,8 @@ commands:
                         throw new UsageException($"unknown option '{a}' for generate (see `expression-basis generate --help`)");
                 }
             }
-            if (o.MarkersPath != null && o.MapPath != null) throw new UsageException("give --markers or --map, not both");
-            if (o.PreviewViews.Count > 0 && o.PreviewPath == null) throw new UsageException("--preview-views needs --preview P.png");
+            // --markers with --map, and --preview-views without --preview, are refused where the
+            // options become a request (GenerateCommand.Request and the job), for every entry point.
             return o;
         }
 

@@ -18,7 +18,6 @@ namespace ExpressionBasis.Pipeline
             if (o.SourceNeutral == null) throw new UsageException("--source-neutral is required");
             if (o.SourceShapes.Count == 0) throw new UsageException("--source-shapes is required");
             if (o.TargetNeutral == null) throw new UsageException("--target-neutral is required");
-            if (o.MarkersPath != null && o.MapPath != null) throw new UsageException("give --markers or --map, not both");
             if (o.PreviewViews.Count > 0 && o.PreviewPath == null) throw new UsageException("--preview-views needs --preview P.png");
             if (o.OutputFolder != null && File.Exists(o.OutputFolder))
                 throw new UsageException($"--out {o.OutputFolder} is a file; it must be a folder (created if missing)");

@@ -179,5 +179,20 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 Assert.That(File.Exists(foreign) && File.Exists(user), Is.True, "files of other naming are left alone");
             }
         }
+
+        [Test]
+        public void MarkersAndAMapTogetherAreAUsageError()
+        {
+            using (var temp = new TempFolder())
+            {
+                var input = Sample(temp);
+                var json = temp.File("m.json");
+                File.WriteAllText(json, "{}");
+                var (code, _, error) = Run(Generate(input, "--out", temp.File("out"), "--markers", json, "--map", json));
+                Assert.That(code, Is.EqualTo(ExitCode.Usage), error);
+                Assert.That(error, Does.Contain("--markers or --map, not both"));
+                Assert.That(Directory.Exists(temp.File("out")), Is.False);
+            }
+        }
     }
 }
