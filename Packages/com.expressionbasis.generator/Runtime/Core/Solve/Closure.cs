@@ -174,34 +174,46 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>
-        /// Corrects the unconstrained solutions in <paramref name="columns"/> (3 per shape, over the
-        /// free vertices of <paramref name="normal"/>) so that every shape's contact rows hold;
+        /// Between the two halves of the solve: <paramref name="columns"/> (3 per shape, over the
+        /// free vertices of <paramref name="normal"/>) hold y = L⁻¹ P r, the forward half
+        /// (<see cref="FactoredSystem.ForwardInPlace"/>), and leave with y + W_e μ, so that the
+        /// backward half gives every shape's solution with its contact rows met;
         /// <paramref name="fixedPositions"/> gives each shape's fixed vertices.
+        /// <para>With K = Pᵀ L Lᵀ P and W = L⁻¹ P C_eᵀ (a sparse forward solve per row, over its
+        /// reach in the elimination tree), C_e K⁻¹ C_eᵀ = Wᵀ W and C_e x₀ = Wᵀ y, so the
+        /// Lagrange system (C_e K⁻¹ C_eᵀ) μ = d − C_e x₀ and the correction x = x₀ + K⁻¹ C_eᵀ μ =
+        /// Pᵀ L⁻ᵀ (y + W μ) cost no solve beyond the one every shape has anyway.</para>
         /// </summary>
         public void Apply(FactoredSystem system, NormalEquations normal, double[][] columns, Vec3[][] fixedPositions, ParallelOptions parallel)
         {
             var clock = System.Diagnostics.Stopwatch.StartNew();
             int rowCount = _pair.Count;
-            int free = normal.FreeCount;
             var col = normal.Column;
-            // Rows over the free columns; which rows have any free vertex at all.
+            // Each row over the free columns (a row with no free vertex cannot be moved), then W_i.
             var live = new bool[rowCount];
-            var z = new double[rowCount][];
-            var liveRows = new List<double[]>();
-            for (int i = 0; i < rowCount; i++)
-            {
-                var c = new double[free];
-                for (int j = _start[i]; j < _start[i + 1]; j++)
+            var w = new (int[] index, double[] value)[rowCount];
+            Parallel.For(0, rowCount, parallel,
+                () => (work: new double[system.Size], reach: new HashSet<int>(), index: new List<int>(6), value: new List<double>(6)),
+                (i, _, scratch) =>
                 {
-                    int f = col[_vertex[j]];
-                    if (f >= 0) { c[f] += _coefficient[j]; live[i] = true; }
-                }
-                if (!live[i]) continue;
-                z[i] = c;
-                liveRows.Add(c);
-            }
-            system.SolveInPlace(liveRows); // z[i] = K⁻¹ C_iᵀ
-            Report.RowCount = liveRows.Count;
+                    scratch.index.Clear();
+                    scratch.value.Clear();
+                    for (int j = _start[i]; j < _start[i + 1]; j++)
+                    {
+                        int f = col[_vertex[j]];
+                        if (f < 0) continue;
+                        scratch.index.Add(f);
+                        scratch.value.Add(_coefficient[j]);
+                    }
+                    if (scratch.index.Count == 0 || system.Size == 0) return scratch;
+                    live[i] = true;
+                    w[i] = system.Factor.ForwardSparse(scratch.index, scratch.value, scratch.work, scratch.reach);
+                    return scratch;
+                },
+                _ => { });
+            int liveCount = 0;
+            foreach (bool l in live) if (l) liveCount++;
+            Report.RowCount = liveCount;
 
             Parallel.For(0, _shapeRows.Length, parallel, e =>
             {
@@ -217,14 +229,14 @@ namespace ExpressionBasis.Solve
                 Report.ConstraintCounts[e] = rows.Count;
                 int m = rows.Count;
                 if (m == 0) return;
-                // A = C_e Z_e (symmetric positive semi-definite), a small ridge for repeated rows.
+                // A = Wᵀ W = C_e K⁻¹ C_eᵀ (symmetric positive semi-definite), a small ridge for repeated rows.
                 var a = Matrix<double>.Build.Dense(m, m);
                 double trace = 0;
                 for (int i = 0; i < m; i++)
-                    for (int j = 0; j < m; j++)
+                    for (int j = 0; j <= i; j++)
                     {
-                        double s = RowTimes(rows[i], z[rows[j]], col);
-                        a[i, j] = s;
+                        double s = SparseDot(w[rows[i]], w[rows[j]]);
+                        a[i, j] = a[j, i] = s;
                         if (i == j) trace += s;
                     }
                 for (int i = 0; i < m; i++) a[i, i] += 1e-10 * trace / m;
@@ -232,29 +244,43 @@ namespace ExpressionBasis.Solve
                 var x = fixedPositions[e];
                 for (int c = 0; c < 3; c++)
                 {
-                    var u = columns[3 * e + c];
+                    var y = columns[3 * e + c];
                     var rhs = Vector<double>.Build.Dense(m);
                     for (int i = 0; i < m; i++)
                     {
                         int r = rows[i];
-                        double value = 0; // C_i x over all vertices: free ones from u, fixed ones from x
+                        var (index, value) = w[r];
+                        double current = 0; // C_i x: the free part Wᵢᵀ y, the fixed part from x
+                        for (int q = 0; q < index.Length; q++) current += value[q] * y[index[q]];
                         for (int j = _start[r]; j < _start[r + 1]; j++)
-                        {
-                            int f = col[_vertex[j]];
-                            value += _coefficient[j] * (f >= 0 ? u[f] : x[_vertex[j]][c]);
-                        }
-                        rhs[i] = offsets[i][c] - value;
+                            if (col[_vertex[j]] < 0) current += _coefficient[j] * x[_vertex[j]][c];
+                        rhs[i] = offsets[i][c] - current;
                     }
                     var mu = lu.Solve(rhs);
                     for (int i = 0; i < m; i++)
                     {
-                        double w = mu[i];
-                        var zi = z[rows[i]];
-                        for (int f = 0; f < free; f++) u[f] += w * zi[f];
+                        double weight = mu[i];
+                        var (index, value) = w[rows[i]];
+                        for (int q = 0; q < index.Length; q++) y[index[q]] += weight * value[q];
                     }
                 }
             });
             Report.SolveSeconds = clock.Elapsed.TotalSeconds;
+        }
+
+        /// <summary>The dot product of two sparse vectors whose indices increase.</summary>
+        static double SparseDot((int[] index, double[] value) p, (int[] index, double[] value) q)
+        {
+            double s = 0;
+            int i = 0, j = 0;
+            while (i < p.index.Length && j < q.index.Length)
+            {
+                int a = p.index[i], b = q.index[j];
+                if (a == b) s += p.value[i++] * q.value[j++];
+                else if (a < b) i++;
+                else j++;
+            }
+            return s;
         }
 
         /// <summary>
@@ -323,16 +349,5 @@ namespace ExpressionBasis.Solve
         /// point on another part jumps between two triangles of a fold, round-off in the solve can
         /// flip the side of a vertex or two (the ICT head onto itself: 1 vertex of eyeBlink_R).</summary>
         public const int MinPassThroughToWarn = 5;
-
-        double RowTimes(int row, double[] v, int[] col)
-        {
-            double s = 0;
-            for (int j = _start[row]; j < _start[row + 1]; j++)
-            {
-                int f = col[_vertex[j]];
-                if (f >= 0) s += _coefficient[j] * v[f];
-            }
-            return s;
-        }
     }
 }

@@ -141,47 +141,54 @@ namespace ExpressionBasis.Solve
             if (n == 0 || !(diagonal > 0)) return result;
             double apart = options.MinNeutralGap * diagonal;
             double touch = options.ContactTolerance * diagonal;
-            double moved2 = Math.Pow(options.MovedTolerance * diagonal, 2);
-            // Only the vertices a shape moves can start a pair; b may be still.
-            var moving = new List<int>();
-            for (int v = 0; v < n; v++) if ((shape[v] - neutral[v]).LengthSquared > moved2) moving.Add(v);
-            if (moving.Count == 0) return result;
-
-            // Hash grid of cell size `touch` over the shape's vertices.
-            var grid = new Dictionary<(int, int, int), List<int>>();
-            (int, int, int) Cell(Vec3 p) => ((int)Math.Floor(p.X / touch), (int)Math.Floor(p.Y / touch), (int)Math.Floor(p.Z / touch));
+            double moved = options.MovedTolerance * diagonal;
+            double ratio = options.MaxGapRatio;
+            // Bounds that prune the search without changing its result. With m the distance a
+            // vertex moves, d0 − d1 ≤ m_a + m_b; a pair has d1 ≤ ratio·d0 and d0 > apart, so
+            // (1 − ratio) d0 ≤ m_a + m_b: the vertex that moves more (the pair's a) moves more than
+            // ½ (1 − ratio) apart, and its partner lies within 2 ratio / (1 − ratio) · m_a of it in
+            // the shape. Each pair is looked at once, from its a; small movers search a small ball.
+            double mustMove = Math.Max(moved, 0.5 * (1 - ratio) * apart);
+            double reach = ratio < 1 ? 2 * ratio / (1 - ratio) : double.PositiveInfinity;
+            var motion = new double[n];
+            var starts = new List<int>();
             for (int v = 0; v < n; v++)
             {
                 if (!used[v]) continue;
-                var c = Cell(shape[v]);
-                if (!grid.TryGetValue(c, out var list)) grid[c] = list = new List<int>();
-                list.Add(v);
+                double m = (shape[v] - neutral[v]).Length;
+                motion[v] = m;
+                if (m > mustMove) starts.Add(v);
             }
+            if (starts.Count == 0) return result;
 
+            const int Fine = 4;
+            var coarse = new PointGrid(shape, used, touch);
+            var fine = new PointGrid(shape, used, touch / Fine);
             var candidates = new List<ContactPair>();
-            var seen = new HashSet<long>();
-            foreach (int a in moving)
+            var near = new List<int>();
+            foreach (int a in starts)
             {
-                if (!used[a]) continue;
-                var (cx, cy, cz) = Cell(shape[a]);
-                for (int i = -1; i <= 1; i++)
-                for (int j = -1; j <= 1; j++)
-                for (int k = -1; k <= 1; k++)
+                near.Clear();
+                double radius = Math.Min(touch, reach * motion[a]);
+                (radius <= touch / Fine ? fine : coarse).Within(shape[a], radius, near);
+                foreach (int b in near)
                 {
-                    if (!grid.TryGetValue((cx + i, cy + j, cz + k), out var list)) continue;
-                    foreach (int b in list)
-                    {
-                        if (b == a || (piece != null && piece[a] != piece[b])) continue;
-                        double d1 = (shape[a] - shape[b]).Length;
-                        if (d1 > touch) continue;
-                        double d0 = (neutral[a] - neutral[b]).Length;
-                        if (!(d0 > apart) || d1 > options.MaxGapRatio * d0) continue;
-                        long key = a < b ? ((long)a << 32) | (uint)b : ((long)b << 32) | (uint)a;
-                        if (!seen.Add(key)) continue;
-                        candidates.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
-                    }
+                    if (b == a || (piece != null && piece[a] != piece[b])) continue;
+                    if (motion[b] > motion[a] || (motion[b] == motion[a] && b < a)) continue; // looked at from b
+                    double d1 = (shape[a] - shape[b]).Length;
+                    if (d1 > touch) continue;
+                    double d0 = (neutral[a] - neutral[b]).Length;
+                    if (!(d0 > apart) || d1 > ratio * d0) continue;
+                    candidates.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
                 }
             }
+            // A bucket can hold two of the 27 cells around a vertex: the same pair twice.
+            candidates.Sort((p, q) => p.A != q.A ? p.A.CompareTo(q.A) : p.B.CompareTo(q.B));
+            int kept = 0;
+            for (int i = 0; i < candidates.Count; i++)
+                if (kept == 0 || candidates[i].A != candidates[kept - 1].A || candidates[i].B != candidates[kept - 1].B)
+                    candidates[kept++] = candidates[i];
+            candidates.RemoveRange(kept, candidates.Count - kept);
             candidates.Sort((p, q) => (p.ShapeDistance / p.NeutralDistance).CompareTo(q.ShapeDistance / q.NeutralDistance));
             var taken = new bool[n];
             foreach (var p in candidates)

@@ -28,7 +28,11 @@ namespace ExpressionBasis.Solve
             var clock = Stopwatch.StartNew();
             void Phase(string name)
             {
-                result.Timings.Add(new KeyValuePair<string, double>(name, clock.Elapsed.TotalSeconds));
+                // A phase in several parts (the solve's two halves with closure between) adds up.
+                int known = result.Timings.FindIndex(kv => kv.Key == name);
+                double seconds = clock.Elapsed.TotalSeconds;
+                if (known < 0) result.Timings.Add(new KeyValuePair<string, double>(name, seconds));
+                else result.Timings[known] = new KeyValuePair<string, double>(name, result.Timings[known].Value + seconds);
                 clock.Restart();
                 cancel.ThrowIfCancellationRequested();
             }
@@ -127,21 +131,29 @@ namespace ExpressionBasis.Solve
             });
             Phase("source gradients");
 
-            progress?.Invoke("solve", 0);
-            system.SolveInPlace(columns, options.Threads);
-            Phase("solve");
-
             // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
-            // equality constraints on the same factorization. Off when options.Closure is null.
+            // equality constraints on the same factorization, applied between the two halves of
+            // the solve. Off when options.Closure is null.
             Closure closure = null;
             if (options.Closure != null)
             {
                 progress?.Invoke("closure", 0);
                 closure = Closure.Plan(input, options.Closure, align, sourceDiagonal, usedTriangle, parallel);
-                closure.Apply(system, normal, columns, fixedPositions, parallel);
                 result.Closure = closure.Report;
                 Phase("closure");
             }
+
+            progress?.Invoke("solve", 0);
+            if (closure == null) system.SolveInPlace(columns, options.Threads);
+            else
+            {
+                system.ForwardInPlace(columns, options.Threads);
+                Phase("solve");
+                closure.Apply(system, normal, columns, fixedPositions, parallel);
+                Phase("closure");
+                system.BackwardInPlace(columns, options.Threads);
+            }
+            Phase("solve");
             // ---- end closure
 
             // Assemble the outputs and measure them.

@@ -1,0 +1,82 @@
+using System;
+using System.Collections.Generic;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>
+    /// A uniform grid over points for "every point within one cell of p": cells hashed into
+    /// buckets, and each bucket's points stored contiguously (index and position), so a query
+    /// reads 27 short runs of memory. Written here because the contact search builds one per
+    /// shape over every vertex and tests hundreds of neighbours per vertex; a dictionary of lists
+    /// cost more than the contact test itself (issue 8's speed goal). Points of another cell that
+    /// share a bucket are returned too; the caller's distance test drops them.
+    /// </summary>
+    public sealed class PointGrid
+    {
+        readonly double _inverseCell;
+        readonly int _mask;
+        readonly int[] _start;   // bucket b's points are _index/_x/_y/_z[_start[b] .. _start[b + 1])
+        readonly int[] _index;
+        readonly double[] _x, _y, _z;
+
+        /// <summary>The points p[i] with include[i] (null: all), in cells of size <paramref name="cell"/>.</summary>
+        public PointGrid(Vec3[] points, bool[] include, double cell)
+        {
+            _inverseCell = 1 / cell;
+            int count = 0;
+            for (int i = 0; i < points.Length; i++) if (include == null || include[i]) count++;
+            int buckets = 1;
+            while (buckets < 2 * Math.Max(count, 1)) buckets <<= 1;
+            _mask = buckets - 1;
+            var bucketOf = new int[points.Length];
+            _start = new int[buckets + 1];
+            for (int i = 0; i < points.Length; i++)
+            {
+                if (include != null && !include[i]) continue;
+                int b = Bucket(points[i]);
+                bucketOf[i] = b;
+                _start[b + 1]++;
+            }
+            for (int b = 0; b < buckets; b++) _start[b + 1] += _start[b];
+            var fill = new int[buckets];
+            Array.Copy(_start, fill, buckets);
+            _index = new int[count];
+            _x = new double[count]; _y = new double[count]; _z = new double[count];
+            for (int i = 0; i < points.Length; i++)
+            {
+                if (include != null && !include[i]) continue;
+                int k = fill[bucketOf[i]]++;
+                _index[k] = i;
+                _x[k] = points[i].X; _y[k] = points[i].Y; _z[k] = points[i].Z;
+            }
+        }
+
+        int Bucket(Vec3 p) => Bucket((long)Math.Floor(p.X * _inverseCell), (long)Math.Floor(p.Y * _inverseCell), (long)Math.Floor(p.Z * _inverseCell));
+
+        int Bucket(long x, long y, long z)
+        {
+            ulong h = unchecked((ulong)x * 0x9E3779B97F4A7C15UL ^ (ulong)y * 0xC2B2AE3D27D4EB4FUL ^ (ulong)z * 0x165667B19E3779F9UL);
+            return (int)(h >> 32) & _mask;
+        }
+
+        /// <summary>Adds to <paramref name="found"/> every point within <paramref name="radius"/>
+        /// (at most the cell size) of p.</summary>
+        public void Within(Vec3 p, double radius, List<int> found)
+        {
+            double r2 = radius * radius;
+            long cx = (long)Math.Floor(p.X * _inverseCell), cy = (long)Math.Floor(p.Y * _inverseCell), cz = (long)Math.Floor(p.Z * _inverseCell);
+            for (long i = -1; i <= 1; i++)
+            for (long j = -1; j <= 1; j++)
+            for (long k = -1; k <= 1; k++)
+            {
+                int b = Bucket(cx + i, cy + j, cz + k);
+                for (int q = _start[b], end = _start[b + 1]; q < end; q++)
+                {
+                    double dx = _x[q] - p.X, dy = _y[q] - p.Y, dz = _z[q] - p.Z;
+                    if (dx * dx + dy * dy + dz * dz <= r2) found.Add(_index[q]);
+                }
+            }
+        }
+    }
+}
