@@ -27,6 +27,10 @@ namespace ExpressionBasis.Solve
         /// blink); 0 for the other shapes.</summary>
         public int[] PassThroughTarget { get; set; }
         public int[] PassThroughTemplate { get; set; }
+        /// <summary>Per shape: of <see cref="PassThroughTarget"/>, the vertices moved back in front
+        /// (<see cref="PassThrough.PushOut"/>), and those that still pass through after it.</summary>
+        public int[] PassThroughPushed { get; set; }
+        public int[] PassThroughLeft { get; set; }
         public double CheckSeconds { get; set; }
     }
 
@@ -286,9 +290,9 @@ namespace ExpressionBasis.Solve
         /// <summary>
         /// For each shape that closure constrained: the target's vertices that pass through another
         /// piece's surface (<see cref="PassThrough"/>) where none of the source vertices they sit on
-        /// does in the template, with a warning naming the shape (closure made the lids meet, but
-        /// over an eyeball further forward than the template's they pass through it; this is
-        /// reported, not enforced).
+        /// does in the template (closure made the lids meet, but over an eyeball further forward
+        /// than the template's they pass through it), pushed back in front of it; a warning names
+        /// the shape where some still pass through after that.
         /// </summary>
         public void CheckPassThrough(TransferResult result, TransferInput input, FixedVertices fixedVertices, VertexCorrespondence vertices, bool[] sourceUsed,
                                      ClosureOptions options, double sourceDiagonal, double targetDiagonal, ParallelOptions parallel)
@@ -297,6 +301,8 @@ namespace ExpressionBasis.Solve
             int shapes = _shapeRows.Length;
             Report.PassThroughTarget = new int[shapes];
             Report.PassThroughTemplate = new int[shapes];
+            Report.PassThroughPushed = new int[shapes];
+            Report.PassThroughLeft = new int[shapes];
             bool any = false;
             for (int e = 0; e < shapes; e++) any |= Report.ConstraintCounts[e] > 0;
             if (!any || fixedVertices.ComponentCount < 2) { Report.CheckSeconds = clock.Elapsed.TotalSeconds; return; }
@@ -323,26 +329,56 @@ namespace ExpressionBasis.Solve
                 var template = onSource.Flags(input.SourceShapes[e], options.MovedTolerance * sourceDiagonal, strict: false, new List<int>(sample));
                 int count = 0, templateCount = 0; // the template's among the sampled vertices
                 if (template != null) foreach (bool f in template) if (f) templateCount++;
+                var push = new bool[target.Length];
                 for (int v = 0; v < target.Length; v++)
                 {
                     if (!target[v]) continue;
                     bool also = false;
                     for (int k = vertices.Start[v]; k < vertices.Start[v + 1] && !also; k++)
                         also = template != null && vertices.Weight[k] > 0 && template[vertices.SourceVertex[k]];
-                    if (!also) count++;
+                    if (also) continue;
+                    count++;
+                    push[v] = true;
                 }
                 Report.PassThroughTarget[e] = count;
                 Report.PassThroughTemplate[e] = templateCount;
+                if (count == 0) return;
+                // Enforced: what the template keeps in front stays in front on the target.
+                Report.PassThroughPushed[e] = onTarget.PushOut(result.Shapes[e], push, MeetingVertices(e));
+                var still = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true);
+                int left = 0;
+                if (still != null) for (int v = 0; v < still.Length; v++) if (still[v] && push[v]) left++;
+                Report.PassThroughLeft[e] = left;
             });
             for (int e = 0; e < shapes; e++)
             {
-                if (Report.PassThroughTarget[e] < MinPassThroughToWarn) continue;
+                if (Report.PassThroughLeft[e] < MinPassThroughToWarn) continue;
                 string name = input.ShapeNames != null ? $"'{input.ShapeNames[e]}'" : $"{e}";
-                result.Warnings.Add($"source shape {name}: {Report.PassThroughTarget[e]} target vertices pass through another part's surface " +
-                                    "where the template's do not, for example a closed lid through an eyeball that sits further forward " +
-                                    "than the template's; closure makes the contacts meet but does not keep other parts out");
+                result.Warnings.Add($"source shape {name}: {Report.PassThroughLeft[e]} target vertices still pass through another part's surface " +
+                                    "where the template's do not, after being pushed back out (for example a closed lid through an eyeball " +
+                                    "that sits much further forward than the template's)");
             }
             Report.CheckSeconds = clock.Elapsed.TotalSeconds;
+        }
+
+        /// <summary>For each of shape e's contact rows, the target vertex that carries most of each
+        /// side's point: the pairs of vertices closure made meet.</summary>
+        List<(int a, int b)> MeetingVertices(int e)
+        {
+            var pairs = new List<(int, int)>();
+            foreach (int r in _shapeRows[e])
+            {
+                int a = -1, b = -1;
+                double wa = 0, wb = 0;
+                for (int j = _start[r]; j < _start[r + 1]; j++)
+                {
+                    double c = _coefficient[j];
+                    if (c > wa) { wa = c; a = _vertex[j]; }
+                    if (-c > wb) { wb = -c; b = _vertex[j]; }
+                }
+                if (a >= 0 && b >= 0) pairs.Add((a, b));
+            }
+            return pairs;
         }
 
         /// <summary>Fewer vertices than this passing through is not warned about: where the closest

@@ -161,9 +161,27 @@ namespace ExpressionBasis.Solve
             }
             if (starts.Count == 0) return result;
 
+            // Partners lie within `touch` of a start: only the vertices in the starts' box, grown
+            // by that, go into the grids (a blink's search covers the lids, not the head).
+            var low = shape[starts[0]];
+            var high = low;
+            foreach (int a in starts) { low = Vec3.Min(low, shape[a]); high = Vec3.Max(high, shape[a]); }
+            var grow = new Vec3(touch, touch, touch);
+            low -= grow;
+            high += grow;
+            var inBox = new bool[n];
+            for (int v = 0; v < n; v++)
+            {
+                var p = shape[v];
+                inBox[v] = used[v] && p.X >= low.X && p.Y >= low.Y && p.Z >= low.Z && p.X <= high.X && p.Y <= high.Y && p.Z <= high.Z;
+            }
             const int Fine = 4;
-            var coarse = new PointGrid(shape, used, touch);
-            var fine = new PointGrid(shape, used, touch / Fine);
+            bool needFine = false, needCoarse = false;
+            foreach (int a in starts)
+                if (reach * motion[a] <= touch / Fine) needFine = true;
+                else needCoarse = true;
+            var coarse = needCoarse ? new PointGrid(shape, inBox, touch) : null;
+            var fine = needFine ? new PointGrid(shape, inBox, touch / Fine) : null;
             var candidates = new List<ContactPair>();
             var near = new List<int>();
             foreach (int a in starts)

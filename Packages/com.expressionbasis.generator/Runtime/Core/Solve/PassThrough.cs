@@ -6,8 +6,8 @@ using ExpressionBasis.Geometry;
 namespace ExpressionBasis.Solve
 {
     /// <summary>
-    /// Closure's check of "nothing passes through a surface it did not pass through in the
-    /// template" (issue 8) — a check that warns, not a constraint that enforces: the vertices of
+    /// Closure's rule "nothing passes through a surface it did not pass through in the template"
+    /// (issue 8), found here and enforced by <see cref="PushOut"/> after the solve: the vertices of
     /// one piece that an expression takes from in front of another piece's surface to behind it
     /// (the lid through an eyeball pushed forward). A vertex counts when, in the neutral and in
     /// the expression, its closest point on the other pieces (within twice its displacement) lies
@@ -92,7 +92,46 @@ namespace ExpressionBasis.Solve
             return flags;
         }
 
-        /// <summary>+1 in front of the surface at the hit, −1 behind, 0 where it is unclear.</summary>
+        /// <summary>
+        /// Moves each vertex of <paramref name="shape"/> that <paramref name="push"/> flags back in
+        /// front of the other piece's surface it passed through: to its closest point there, plus
+        /// 1% of the vertex's displacement along the surface normal (in front, and little enough
+        /// that two lids meeting over the eyeball still meet). The lid slides over the eyeball
+        /// instead of through it. <paramref name="meeting"/>: target vertex pairs that should meet
+        /// (closure's contacts). Returns how many moved.
+        /// </summary>
+        public int PushOut(Vec3[] shape, bool[] push, IReadOnlyList<(int a, int b)> meeting = null)
+        {
+            if (_before == null || push == null) return 0;
+            var after = new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount);
+            var moves = new Dictionary<int, Vec3>();
+            Vec3? Out(Vec3 q, double moved, int piece)
+            {
+                var (hit, tree) = after.Closest(q, 2 * moved, piece);
+                return hit.Found ? hit.Point + 0.01 * moved * tree.Normal(hit.Triangle) : (Vec3?)null;
+            }
+            for (int v = 0; v < push.Length; v++)
+            {
+                if (!push[v]) continue;
+                var to = Out(shape[v], (shape[v] - _neutral[v]).Length, _piece[v]);
+                if (to != null) moves[v] = to.Value;
+            }
+            // Two vertices that closure made meet (the lids' margins) and that are both pushed
+            // out go to one point, over their midpoint: pushed apart along two normals, the lids
+            // would open again by the curvature of the eyeball.
+            if (meeting != null)
+                foreach (var (a, b) in meeting)
+                {
+                    if (a == b || !moves.ContainsKey(a) || !moves.ContainsKey(b) || _piece[a] != _piece[b]) continue;
+                    double moved = 0.5 * ((shape[a] - _neutral[a]).Length + (shape[b] - _neutral[b]).Length);
+                    var to = Out(0.5 * (shape[a] + shape[b]), moved, _piece[a]);
+                    if (to != null) moves[a] = moves[b] = to.Value;
+                }
+            foreach (var kv in moves) shape[kv.Key] = kv.Value; // after every query: the trees read shape
+            return moves.Count;
+        }
+
+        /// <summary>+1 in front of the surface at the hit        /// <summary>+1 in front of the surface at the hit, −1 behind, 0 where it is unclear.</summary>
         static int Side(TriangleTree tree, SurfacePoint hit, Vec3 q)
         {
             var d = q - hit.Point;

@@ -184,7 +184,7 @@ namespace ExpressionBasis.Tests.Transfer
         }
 
         [Test]
-        public void ALidClosedThroughAnEyeballFurtherForwardIsWarnedAbout()
+        public void ALidClosingOverAnEyeballFurtherForwardIsPushedBackInFrontOfIt()
         {
             // The sheet with a ball behind the opening (its front 0.05 behind the rims, so the
             // template's blink passes in front of it); on the target the ball sits forward, 0.15
@@ -208,11 +208,19 @@ namespace ExpressionBasis.Tests.Transfer
             }, new TransferOptions { Closure = closure ? new ClosureOptions() : null });
             var result = Run(true);
             foreach (var w in result.Warnings) TestContext.WriteLine(w);
-            TestContext.WriteLine($"pass through: target {result.Closure.PassThroughTarget[0]}, template {result.Closure.PassThroughTemplate[0]}, check {result.Closure.CheckSeconds:F3} s");
+            TestContext.WriteLine($"pass through: target {result.Closure.PassThroughTarget[0]}, template {result.Closure.PassThroughTemplate[0]}, pushed out {result.Closure.PassThroughPushed[0]}, left {result.Closure.PassThroughLeft[0]}; check {result.Closure.CheckSeconds:F3} s");
             Assert.That(Closure(target, result.Shapes[0], s.Upper, s.Lower), Is.GreaterThanOrEqualTo(0.95 * TemplateClosure), "closure still closes");
             Assert.That(result.Closure.PassThroughTemplate[0], Is.EqualTo(0));
             Assert.That(result.Closure.PassThroughTarget[0], Is.GreaterThan(0));
-            Assert.That(result.Warnings, Has.Some.Contains("'blink'").And.Contains("pass through another part's surface"));
+            Assert.That(result.Closure.PassThroughPushed[0], Is.EqualTo(result.Closure.PassThroughTarget[0]));
+            Assert.That(result.Closure.PassThroughLeft[0], Is.EqualTo(0));
+            Assert.That(result.Warnings, Has.None.Contains("pass through"));
+            // Checked independently on the output: no sheet vertex is behind the ball's surface.
+            var piece = MeshAdjacency.Pieces(target.Length, sub.Triangles, null, out int pieces);
+            var flags = new PassThrough(target, sub.Triangles, piece, pieces).Flags(result.Shapes[0], 1e-4 * Bounds.Diagonal(target), strict: true);
+            Assert.That(flags == null || !flags.Any(f => f), "nothing passes through the ball");
+            // Without the push (the solve alone), it does: the case is the hard one.
+            Assert.That(result.Closure.PassThroughTarget[0], Is.GreaterThan(5));
             // With the ball where the template has it, nothing passes through.
             var control = DeformationTransfer.Run(new TransferInput
             {

@@ -132,12 +132,11 @@ namespace ExpressionBasis.Tests.Transfer
 
         /// <summary>
         /// The whole ICT head (56 pieces, same topology) with the eyeballs 0.4 cm further forward and
-        /// the lids over them likewise: the blink's lids meet, and the check names the shape whose
-        /// target passes through another part where the template does not (the lid through the
-        /// eyeball) — closure warns about it; it does not enforce it.
+        /// the lids over them likewise: the blink's lids meet, and where the target's lid would pass
+        /// through the eyeball (where the template's does not) it is pushed back in front of it.
         /// </summary>
         [Test]
-        public void EyeballsFurtherForwardThanTheLidsAreWarnedAbout()
+        public void EyeballsFurtherForwardThanTheLidsStayBehindTheClosedLid()
         {
             var ict = SharedData.IctOrIgnore();
             var neutral = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
@@ -152,10 +151,11 @@ namespace ExpressionBasis.Tests.Transfer
             foreach (var w in result.Warnings) TestContext.WriteLine(w);
             for (int e = 0; e < 2; e++)
                 TestContext.WriteLine($"eyeBlink {e}: {result.Closure.ConstraintCounts[e]} constraints, pass through: target {result.Closure.PassThroughTarget[e]}, " +
-                                      $"template {result.Closure.PassThroughTemplate[e]}; check {result.Closure.CheckSeconds:F2} s, plan {result.Closure.PlanSeconds:F2} s, solve {result.Closure.SolveSeconds:F2} s");
+                                      $"template {result.Closure.PassThroughTemplate[e]}, pushed out {result.Closure.PassThroughPushed[e]}, left {result.Closure.PassThroughLeft[e]}; check {result.Closure.CheckSeconds:F2} s, plan {result.Closure.PlanSeconds:F2} s, solve {result.Closure.SolveSeconds:F2} s");
             Assert.That(result.Closure.ConstraintCounts, Has.All.GreaterThan(0));
-            Assert.That(result.Warnings, Has.Some.Contains("'eyeBlink_L'").And.Contains("pass through"));
-            Assert.That(result.Warnings, Has.Some.Contains("'eyeBlink_R'").And.Contains("pass through"));
+            Assert.That(result.Closure.PassThroughTarget, Has.All.GreaterThan(Solve.Closure.MinPassThroughToWarn), "the solve alone takes the lids through the eyeballs");
+            Assert.That(result.Closure.PassThroughLeft, Has.All.LessThan(Solve.Closure.MinPassThroughToWarn), "after pushing them back out");
+            Assert.That(result.Warnings, Has.None.Contains("pass through"));
             // The control: the ICT head onto itself passes through nothing the template does not.
             var same = DeformationTransfer.Run(new TransferInput
             {
