@@ -47,8 +47,22 @@ namespace ExpressionBasis.Output
                  .Property("name", names[i])
                  .Property("maxDisplacement", s.MaxDisplacement)
                  .Property("meanDisplacement", s.MeanDisplacement)
-                 .Property("gradientResidual", s.GradientResidual)
-                 .EndObject();
+                 .Property("gradientResidual", s.GradientResidual);
+                var c = r.Closure;
+                if (c != null)
+                {
+                    // Closure (Solve/Closure.cs): the template's contacts, those met on the target,
+                    // and the target vertices pushed back out of a part they would pass through.
+                    w.Name("closure").BeginObject()
+                     .Property("contactPairs", c.Pairs[i].Count)
+                     .Property("constraints", c.ConstraintCounts[i]);
+                    if (c.PassThroughTarget != null)
+                        w.Property("passThroughFound", c.PassThroughTarget[i])
+                         .Property("pushedOut", c.PassThroughPushed[i])
+                         .Property("stillPassingThrough", c.PassThroughLeft[i]);
+                    w.EndObject();
+                }
+                w.EndObject();
             }
             w.EndArray();
             w.Name("timingsSeconds").BeginObject();
