@@ -15,7 +15,7 @@ namespace ExpressionBasis.Cli
     /// `bench --ict-head-face`: what closure and locality cost (issue 8). The whole ICT head
     /// (56 pieces, 57 expressions) onto the ICT face of a seeded identity, re-tessellated (other
     /// topology), from the 68 landmarks; the correspondence once, then the transfer after it
-    /// with closure and locality off, each alone, and both, in the same run (best of three each).
+    /// with closure and locality off, each alone, and both, in the same run (best of five each).
     /// </summary>
     public static class HeadOntoFaceBench
     {
@@ -51,19 +51,27 @@ namespace ExpressionBasis.Cli
             static double Seconds(TransferResult r) => r.Timings.Where(kv => kv.Key != "measure").Sum(kv => kv.Value);
             Once(true, true); // warm-up (JIT)
 
-            double plain = 0;
+            // Processor time as well as wall time: on a loaded machine the wall time of a run
+            // depends on what else runs; the processor time it takes much less so.
+            var process = System.Diagnostics.Process.GetCurrentProcess();
+            double Cpu() { process.Refresh(); return process.TotalProcessorTime.TotalSeconds; }
+            double plain = 0, plainCpu = 0;
             foreach (var (label, closure, locality) in new[] { ("neither", false, false), ("locality", false, true), ("closure", true, false), ("both", true, true) })
             {
                 TransferResult best = null;
-                double bestSeconds = double.MaxValue;
-                for (int i = 0; i < 3; i++)
+                double bestSeconds = double.MaxValue, bestCpu = double.MaxValue;
+                for (int i = 0; i < 5; i++)
                 {
+                    double cpu = Cpu();
                     var r = Once(closure, locality);
+                    cpu = Cpu() - cpu;
                     double s = Seconds(r);
                     if (s < bestSeconds) { bestSeconds = s; best = r; }
+                    bestCpu = Math.Min(bestCpu, cpu);
                 }
-                if (label == "neither") plain = bestSeconds;
-                output.WriteLine($"{label,-9} transfer {bestSeconds:F3} s = {bestSeconds / plain:F2}x the transfer without closure and locality");
+                if (label == "neither") { plain = bestSeconds; plainCpu = bestCpu; }
+                output.WriteLine($"{label,-9} transfer {bestSeconds:F3} s = {bestSeconds / plain:F2}x the transfer without closure and locality " +
+                                 $"(processor time {bestCpu:F3} s = {bestCpu / plainCpu:F2}x; the report's measuring included there)");
                 foreach (var kv in best.Timings) output.WriteLine($"    {kv.Key,-22}{kv.Value,8:F3}");
                 if (best.Closure != null)
                 {
