@@ -54,6 +54,7 @@ namespace ExpressionBasis.Solve
         readonly List<int> _vertex = new List<int>();
         readonly List<double> _coefficient = new List<double>();
         readonly List<double> _scale = new List<double>(); // |target neutral gap| / |aligned source neutral gap|
+        readonly List<double> _gap = new List<double>();   // |target neutral gap|
         readonly List<(int a, int b)> _pair = new List<(int, int)>();
         readonly int[][] _shapeRows;
         readonly Vec3[][] _shapeOffsets;
@@ -159,6 +160,7 @@ namespace ExpressionBasis.Solve
                                 row = closure._pair.Count;
                                 closure._pair.Add((p.A, p.B));
                                 closure._scale.Add(gapT.Length / gapS);
+                                closure._gap.Add(gapT.Length);
                                 for (int k = 0; k < pa.v.Length; k++) { closure._vertex.Add(pa.v[k]); closure._coefficient.Add(pa.w[k]); }
                                 for (int k = 0; k < pb.v.Length; k++) { closure._vertex.Add(pb.v[k]); closure._coefficient.Add(-pb.w[k]); }
                                 closure._start.Add(closure._vertex.Count);
@@ -312,7 +314,7 @@ namespace ExpressionBasis.Solve
             Parallel.For(0, shapes, parallel, e =>
             {
                 if (Report.ConstraintCounts[e] == 0) return;
-                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true);
+                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral));
                 if (target == null) return;
                 lock (sourceLock)
                     if (onSource == null)
@@ -345,7 +347,9 @@ namespace ExpressionBasis.Solve
                 if (count == 0) return;
                 // Enforced: what the template keeps in front stays in front on the target.
                 Report.PassThroughPushed[e] = onTarget.PushOut(result.Shapes[e], push, MeetingVertices(e));
-                var still = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true);
+                var pushedList = new List<int>();
+                for (int v = 0; v < push.Length; v++) if (push[v]) pushedList.Add(v);
+                var still = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, pushedList);
                 int left = 0;
                 if (still != null) for (int v = 0; v < still.Length; v++) if (still[v] && push[v]) left++;
                 Report.PassThroughLeft[e] = left;
@@ -359,6 +363,32 @@ namespace ExpressionBasis.Solve
                                     "that sits much further forward than the template's)");
             }
             Report.CheckSeconds = clock.Elapsed.TotalSeconds;
+        }
+
+        /// <summary>The target vertices that shape e's closure can take through another part: those
+        /// within twice the largest neutral gap it closes of a vertex it constrains (the lids around
+        /// the eye in a blink, the lips in mouthClose). The check looks only there: a whole head's
+        /// moving vertices, checked for every constrained shape, cost several times the transfer.</summary>
+        List<int> AroundContacts(int e, Vec3[] target)
+        {
+            var near = new List<int>();
+            double reach = 0;
+            var constrained = new bool[target.Length];
+            foreach (int r in _shapeRows[e])
+            {
+                reach = Math.Max(reach, 2 * _gap[r]);
+                for (int j = _start[r]; j < _start[r + 1]; j++) constrained[_vertex[j]] = true;
+            }
+            if (!(reach > 0)) return near;
+            var grid = new PointGrid(target, constrained, reach);
+            var found = new List<int>();
+            for (int v = 0; v < target.Length; v++)
+            {
+                found.Clear();
+                grid.Within(target[v], reach, found);
+                if (found.Count > 0) near.Add(v);
+            }
+            return near;
         }
 
         /// <summary>For each of shape e's contact rows, the target vertex that carries most of each

@@ -71,6 +71,7 @@ namespace ExpressionBasis.Solve
             PieceTrees after = null;
             bool[] flags = null;
             int count = only?.Count ?? _neutral.Length;
+            var region = Region(shape, moveTolerance, only);
             for (int i = 0; i < count; i++)
             {
                 int v = only != null ? only[i] : i;
@@ -81,7 +82,7 @@ namespace ExpressionBasis.Solve
                 double radius = 2 * moved;
                 var (h0, t0) = Nearest(v, radius);
                 if (!h0.Found || !(Side(t0, h0, _neutral[v]) > 0)) continue;
-                after ??= new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount);
+                after ??= new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount, region);
                 var (h1, t1) = after.Closest(shape[v], radius, p);
                 if (!h1.Found) continue;
                 var d = shape[v] - h1.Point;
@@ -103,7 +104,9 @@ namespace ExpressionBasis.Solve
         public int PushOut(Vec3[] shape, bool[] push, IReadOnlyList<(int a, int b)> meeting = null)
         {
             if (_before == null || push == null) return 0;
-            var after = new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount);
+            var pushed = new List<int>();
+            for (int v = 0; v < push.Length; v++) if (push[v]) pushed.Add(v);
+            var after = new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount, Region(shape, 0, pushed));
             var moves = new Dictionary<int, Vec3>();
             Vec3? Out(Vec3 q, double moved, int piece)
             {
@@ -131,6 +134,31 @@ namespace ExpressionBasis.Solve
             return moves.Count;
         }
 
+        /// <summary>Where a shape's queries can reach: the box of the vertices it moves by more
+        /// than <paramref name="moveTolerance"/> (of <paramref name="only"/>, or all), grown by twice
+        /// the largest such motion (a query's radius). The per-shape closest-point trees hold only
+        /// the triangles there: a blink's queries stay around the eyes, and a tree of the whole
+        /// skin rebuilt for every shape cost more than all the queries.</summary>
+        (Vec3 low, Vec3 high) Region(Vec3[] shape, double moveTolerance, IReadOnlyList<int> only)
+        {
+            var low = new Vec3(double.PositiveInfinity, double.PositiveInfinity, double.PositiveInfinity);
+            var high = -low;
+            double reach = 0;
+            int count = only?.Count ?? _neutral.Length;
+            for (int i = 0; i < count; i++)
+            {
+                int v = only != null ? only[i] : i;
+                if (_piece[v] < 0) continue;
+                double moved = (shape[v] - _neutral[v]).Length;
+                if (!(moved > moveTolerance)) continue;
+                low = Vec3.Min(low, shape[v]);
+                high = Vec3.Max(high, shape[v]);
+                reach = Math.Max(reach, moved);
+            }
+            var grow = new Vec3(2 * reach, 2 * reach, 2 * reach);
+            return (low - grow, high + grow);
+        }
+
         /// <summary>+1 in front of the surface at the hit        /// <summary>+1 in front of the surface at the hit, −1 behind, 0 where it is unclear.</summary>
         static int Side(TriangleTree tree, SurfacePoint hit, Vec3 q)
         {
@@ -151,10 +179,26 @@ namespace ExpressionBasis.Solve
         readonly Vec3[] _min, _max;
         readonly TriangleTree[] _trees;
 
-        public PieceTrees(Vec3[] positions, int[] triangles, int[] trianglePiece, int pieceCount)
+        /// <param name="region">Only triangles whose box meets this box (null: all).</param>
+        public PieceTrees(Vec3[] positions, int[] triangles, int[] trianglePiece, int pieceCount, (Vec3 low, Vec3 high)? region = null)
         {
             _p = positions;
             _triangles = triangles;
+            if (region != null)
+            {
+                // Triangles outside the region belong to no piece here.
+                var (low, high) = region.Value;
+                var kept = (int[])trianglePiece.Clone();
+                for (int t = 0; t < kept.Length; t++)
+                {
+                    if (kept[t] < 0) continue;
+                    Vec3 a = positions[triangles[3 * t]], b = positions[triangles[3 * t + 1]], c = positions[triangles[3 * t + 2]];
+                    var tmin = Vec3.Min(a, Vec3.Min(b, c));
+                    var tmax = Vec3.Max(a, Vec3.Max(b, c));
+                    if (tmax.X < low.X || tmax.Y < low.Y || tmax.Z < low.Z || tmin.X > high.X || tmin.Y > high.Y || tmin.Z > high.Z) kept[t] = -1;
+                }
+                trianglePiece = kept;
+            }
             _trianglePiece = trianglePiece;
             _trees = new TriangleTree[pieceCount];
             _min = new Vec3[pieceCount];
