@@ -1,0 +1,196 @@
+using System;
+using CSparse.Storage;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>
+    /// The numeric half: L with P A Pᵀ = L Lᵀ (up-looking, row by row, Davis, Direct Methods for
+    /// Sparse Linear Systems, §4.2), and solves of blocks of right-hand sides at once.
+    /// <para>
+    /// Why our own and not CSparse's SparseCholesky: CSparse keeps L private and solves one
+    /// right-hand side at a time through a scratch vector inside the factorization object, so
+    /// threads cannot share one and every right-hand side streams all of L through memory again.
+    /// Here L is read-only after construction and a block of k right-hand sides, stored row by row
+    /// (k values of one unknown side by side), reads each entry of L once per block. Each
+    /// right-hand side undergoes the same operations in the same order as in CSparse's solve, so
+    /// the results agree with it to the last bit for the same L.
+    /// </para>
+    /// </summary>
+    public sealed class CholeskyFactor
+    {
+        readonly CholeskySymbolic _symbolic;
+        readonly int[] _rows;     // row index of each entry of L, by column, diagonal first
+        readonly double[] _values;
+
+        public CholeskySymbolic Symbolic => _symbolic;
+        public int Size => _symbolic.Size;
+
+        /// <summary>Factors <paramref name="upper"/>, whose pattern must be the one
+        /// <paramref name="symbolic"/> was made from; throws <see cref="NotPositiveDefiniteException"/>
+        /// when a pivot is not positive.</summary>
+        public CholeskyFactor(CholeskySymbolic symbolic, CompressedColumnStorage<double> upper)
+        {
+            _symbolic = symbolic ?? throw new ArgumentNullException(nameof(symbolic));
+            if (upper == null) throw new ArgumentNullException(nameof(upper));
+            if (upper.ColumnCount != symbolic.Size || upper.ColumnPointers[upper.ColumnCount] != symbolic.EntryCount)
+                throw new ArgumentException("the matrix's pattern is not the analysed one", nameof(upper));
+            int n = symbolic.Size;
+            var lp = symbolic.LColumns;
+            _rows = new int[lp[n]];
+            _values = new double[lp[n]];
+            Factorize(upper.Values);
+        }
+
+        void Factorize(double[] aValues)
+        {
+            var s = _symbolic;
+            int n = s.Size;
+            var cp = s.CColumns;
+            var ci = s.CRows;
+            var parent = s.Parent;
+            var lp = s.LColumns;
+            var li = _rows;
+            var lx = _values;
+            var cx = new double[ci.Length];
+            var entry = s.CEntryOfA;
+            for (int p = 0; p < entry.Length; p++)
+                if (entry[p] >= 0) cx[entry[p]] = aValues[p];
+
+            var fill = new int[n];     // next free place in each column of L
+            Array.Copy(lp, fill, n);
+            var x = new double[n];     // row k of L, scattered; zero between rows
+            var pattern = new int[n];  // pattern of row k: pattern[top..n) in topological order
+            var mark = new int[n];     // mark[i] == k + 1: i already on row k's pattern
+            for (int k = 0; k < n; k++)
+            {
+                int top = CholeskySymbolic.Reach(k, cp, ci, parent, pattern, mark);
+                for (int p = cp[k]; p < cp[k + 1]; p++)
+                    if (ci[p] <= k) x[ci[p]] = cx[p];
+                double d = x[k];
+                x[k] = 0;
+                // Solve L(0:k−1, 0:k−1) l = C(0:k−1, k) over the pattern; l is row k of L.
+                for (; top < n; top++)
+                {
+                    int i = pattern[top];
+                    double lki = x[i] / lx[lp[i]];
+                    x[i] = 0;
+                    int end = fill[i];
+                    for (int p = lp[i] + 1; p < end; p++) x[li[p]] -= lx[p] * lki;
+                    d -= lki * lki;
+                    int q = fill[i]++;
+                    li[q] = k;
+                    lx[q] = lki;
+                }
+                if (!(d > 0)) throw new NotPositiveDefiniteException(k);
+                int diagonal = fill[k]++;
+                li[diagonal] = k;
+                lx[diagonal] = Math.Sqrt(d);
+            }
+        }
+
+        /// <summary>
+        /// Solves A X = B for <paramref name="width"/> right-hand sides in place. <paramref name="block"/>
+        /// holds them in C's row order, interleaved: entry (row i of C, right-hand side r) at
+        /// i · width + r (use <see cref="Gather"/> and <see cref="Scatter"/>).
+        /// </summary>
+        public void SolveBlock(double[] block, int width)
+        {
+            if (width == 4) { SolveBlock4(block); return; }
+            int n = Size;
+            var lp = _symbolic.LColumns;
+            var li = _rows;
+            var lx = _values;
+            // L y = b, column by column.
+            for (int j = 0; j < n; j++)
+            {
+                int p0 = lp[j], p1 = lp[j + 1], bj = j * width;
+                double d = lx[p0];
+                for (int r = 0; r < width; r++) block[bj + r] /= d;
+                for (int p = p0 + 1; p < p1; p++)
+                {
+                    int bi = li[p] * width;
+                    double l = lx[p];
+                    for (int r = 0; r < width; r++) block[bi + r] -= l * block[bj + r];
+                }
+            }
+            // Lᵀ x = y, from the last row up.
+            for (int j = n - 1; j >= 0; j--)
+            {
+                int p0 = lp[j], p1 = lp[j + 1], bj = j * width;
+                for (int p = p0 + 1; p < p1; p++)
+                {
+                    int bi = li[p] * width;
+                    double l = lx[p];
+                    for (int r = 0; r < width; r++) block[bj + r] -= l * block[bi + r];
+                }
+                double d = lx[p0];
+                for (int r = 0; r < width; r++) block[bj + r] /= d;
+            }
+        }
+
+        /// <summary>The same for four right-hand sides, unrolled: the block used for most columns,
+        /// written out so that a weaker JIT (Mono) keeps the four sums in registers.</summary>
+        void SolveBlock4(double[] b)
+        {
+            int n = Size;
+            var lp = _symbolic.LColumns;
+            var li = _rows;
+            var lx = _values;
+            for (int j = 0; j < n; j++)
+            {
+                int p0 = lp[j], p1 = lp[j + 1], bj = 4 * j;
+                double d = lx[p0];
+                double x0 = b[bj] / d, x1 = b[bj + 1] / d, x2 = b[bj + 2] / d, x3 = b[bj + 3] / d;
+                b[bj] = x0; b[bj + 1] = x1; b[bj + 2] = x2; b[bj + 3] = x3;
+                for (int p = p0 + 1; p < p1; p++)
+                {
+                    int bi = 4 * li[p];
+                    double l = lx[p];
+                    b[bi] -= l * x0;
+                    b[bi + 1] -= l * x1;
+                    b[bi + 2] -= l * x2;
+                    b[bi + 3] -= l * x3;
+                }
+            }
+            for (int j = n - 1; j >= 0; j--)
+            {
+                int p0 = lp[j], p1 = lp[j + 1], bj = 4 * j;
+                double x0 = b[bj], x1 = b[bj + 1], x2 = b[bj + 2], x3 = b[bj + 3];
+                for (int p = p0 + 1; p < p1; p++)
+                {
+                    int bi = 4 * li[p];
+                    double l = lx[p];
+                    x0 -= l * b[bi];
+                    x1 -= l * b[bi + 1];
+                    x2 -= l * b[bi + 2];
+                    x3 -= l * b[bi + 3];
+                }
+                double d = lx[p0];
+                b[bj] = x0 / d; b[bj + 1] = x1 / d; b[bj + 2] = x2 / d; b[bj + 3] = x3 / d;
+            }
+        }
+
+        /// <summary>Puts right-hand side <paramref name="rhs"/> (in A's order) into slot
+        /// <paramref name="slot"/> of a block of <paramref name="width"/>.</summary>
+        public void Gather(double[] rhs, double[] block, int slot, int width)
+        {
+            var inverse = _symbolic.Inverse;
+            for (int i = 0; i < Size; i++) block[inverse[i] * width + slot] = rhs[i];
+        }
+
+        /// <summary>Takes slot <paramref name="slot"/> of a solved block back into A's order.</summary>
+        public void Scatter(double[] block, int slot, int width, double[] solution)
+        {
+            var inverse = _symbolic.Inverse;
+            for (int i = 0; i < Size; i++) solution[i] = block[inverse[i] * width + slot];
+        }
+    }
+
+    /// <summary>A pivot of the Cholesky factorization was not positive: the matrix is not positive definite.</summary>
+    public sealed class NotPositiveDefiniteException : Exception
+    {
+        public int Column { get; }
+        public NotPositiveDefiniteException(int column)
+            : base($"the matrix is not positive definite (pivot {column} of the ordered matrix is not positive)") { Column = column; }
+    }
+}

@@ -1,0 +1,114 @@
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using CSparse;
+using CSparse.Double.Factorization;
+using CSparse.Storage;
+using ExpressionBasis.Solve;
+using NUnit.Framework;
+
+namespace ExpressionBasis.Tests.Transfer
+{
+    /// <summary>
+    /// Our sparse Cholesky (<see cref="CholeskySymbolic"/>, <see cref="CholeskyFactor"/>) and the
+    /// blocked, parallel solve of <see cref="FactoredSystem"/> against CSparse's SparseCholesky
+    /// with the same ordering on a random sparse symmetric positive definite matrix.
+    /// </summary>
+    public class CholeskyFactorTests
+    {
+        /// <summary>A grid Laplacian plus random couplings and a dominant diagonal, upper triangle only.</summary>
+        static CompressedColumnStorage<double> RandomSpd(int n, int seed)
+        {
+            var random = new Random(seed);
+            var entries = new Dictionary<(int, int), double>();
+            void Add(int i, int j, double v)
+            {
+                if (i > j) (i, j) = (j, i);
+                entries[(i, j)] = entries.TryGetValue((i, j), out var old) ? old + v : v;
+            }
+            var rowSum = new double[n];
+            for (int i = 0; i < n; i++)
+            {
+                foreach (int j in new[] { i + 1, i + 17, random.Next(n) })
+                {
+                    if (j >= n || j == i) continue;
+                    double v = -random.NextDouble();
+                    Add(i, j, v);
+                    rowSum[i] += -v;
+                    rowSum[j] += -v;
+                }
+            }
+            for (int i = 0; i < n; i++) Add(i, i, rowSum[i] + 0.1 + random.NextDouble());
+            var coo = new CoordinateStorage<double>(n, n, entries.Count);
+            foreach (var kv in entries) coo.At(kv.Key.Item1, kv.Key.Item2, kv.Value);
+            return CompressedColumnStorage<double>.OfIndexed(coo, false);
+        }
+
+        [Test]
+        public void SolvesAgreeWithCSparseForEveryBlockWidthAndThreadCount()
+        {
+            const int n = 700;
+            var a = RandomSpd(n, 11);
+            var reference = SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA);
+            var system = new FactoredSystem(a);
+            Assert.That(system.FactorNonZeros, Is.EqualTo(reference.NonZerosCount), "same ordering, same fill");
+            var random = new Random(5);
+            foreach (int count in new[] { 1, 3, 4, 5, 9, 23 })
+                foreach (int threads in new[] { 1, 2, 3 })
+                {
+                    var rhs = Enumerable.Range(0, count).Select(_ => Enumerable.Range(0, n).Select(__ => random.NextDouble() - 0.5).ToArray()).ToList();
+                    var columns = rhs.Select(c => (double[])c.Clone()).ToList();
+                    system.SolveInPlace(columns, threads);
+                    for (int c = 0; c < count; c++)
+                    {
+                        var expected = new double[n];
+                        reference.Solve(rhs[c], expected);
+                        double scale = expected.Max(Math.Abs);
+                        for (int i = 0; i < n; i++)
+                            Assert.That(columns[c][i], Is.EqualTo(expected[i]).Within(1e-12 * scale), $"{count} columns on {threads} threads: column {c}, row {i}");
+                        // And it solves the system: A x = b (A symmetric, upper stored).
+                        var ax = new double[n];
+                        for (int j = 0; j < n; j++)
+                            for (int p = a.ColumnPointers[j]; p < a.ColumnPointers[j + 1]; p++)
+                            {
+                                int i = a.RowIndices[p];
+                                ax[i] += a.Values[p] * columns[c][j];
+                                if (i != j) ax[j] += a.Values[p] * columns[c][i];
+                            }
+                        for (int i = 0; i < n; i++) Assert.That(ax[i], Is.EqualTo(rhs[c][i]).Within(1e-10), $"residual, column {c}, row {i}");
+                    }
+                }
+        }
+
+        [Test]
+        public void ValuesChangeWithoutANewAnalysis()
+        {
+            var a = RandomSpd(300, 3);
+            var symbolic = new CholeskySymbolic(a);
+            var b = a.Clone(true);
+            for (int j = 0; j < b.ColumnCount; j++)
+                for (int p = b.ColumnPointers[j]; p < b.ColumnPointers[j + 1]; p++)
+                    if (b.RowIndices[p] == j) b.Values[p] += 5 + j % 7;
+            var factor = new CholeskyFactor(symbolic, b);
+            var rhs = Enumerable.Range(0, 300).Select(i => Math.Sin(i)).ToArray();
+            var block = new double[300];
+            factor.Gather(rhs, block, 0, 1);
+            factor.SolveBlock(block, 1);
+            var x = new double[300];
+            factor.Scatter(block, 0, 1, x);
+            var expected = new double[300];
+            SparseCholesky.Create(b, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
+            for (int i = 0; i < 300; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(1e-12 * expected.Max(Math.Abs)), $"row {i}");
+        }
+
+        [Test]
+        public void IndefiniteMatrixIsRefusedWithAMessage()
+        {
+            var a = RandomSpd(50, 7);
+            for (int p = a.ColumnPointers[20]; p < a.ColumnPointers[21]; p++)
+                if (a.RowIndices[p] == 20) a.Values[p] = -1;
+            var e = Assert.Throws<InvalidOperationException>(() => new FactoredSystem(a));
+            StringAssert.Contains("not positive definite", e.Message);
+        }
+    }
+}
