@@ -123,6 +123,7 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
                 double ours = Get("factorization") + Get("solve");
                 output.WriteLine($"reference (factor once per expression): {perShape:F3} s for factorization + solve; ours {ours:F3} s; ratio {perShape / Math.Max(ours, 1e-9):F1}x");
             }
+            if (reference) SolveBench.Run(job, options, output);
             return 0;
         }
 

@@ -128,6 +128,8 @@ namespace ExpressionBasis.Solve
             Phase("source gradients");
 
             progress?.Invoke("solve", 0);
+            if (options.KeepLinearSystem)
+                result.LinearSystem = new LinearSystem { Matrix = normal.Matrix?.Clone(true), RightHandSides = Array.ConvertAll(columns, c => (double[])c.Clone()) };
             system.SolveInPlace(columns, options.Threads);
             Phase("solve");
 

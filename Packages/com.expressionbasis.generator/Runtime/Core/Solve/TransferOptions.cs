@@ -41,5 +41,10 @@ namespace ExpressionBasis.Solve
 
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
+
+        /// <summary>Keep a copy of the normal matrix and of the right-hand sides before the solve
+        /// in <see cref="TransferResult.LinearSystem"/> (for `bench`, which times other solvers on
+        /// the very same system).</summary>
+        public bool KeepLinearSystem { get; set; }
     }
 }

@@ -37,6 +37,8 @@ namespace ExpressionBasis.Solve
         public int DegenerateTargetTriangles { get; set; }
         public int DegenerateSourceTriangles { get; set; }
         public int FactorNonZeros { get; set; }
+        /// <summary>The system of the solve, with <see cref="TransferOptions.KeepLinearSystem"/>; else null.</summary>
+        public LinearSystem LinearSystem { get; set; }
         /// <summary>What closure did (Closure.cs); null when it was off.</summary>
         public ClosureReport Closure { get; set; }
         /// <summary>What the caller should tell the user about the inputs (one sentence each, naming
@@ -45,5 +47,12 @@ namespace ExpressionBasis.Solve
         public List<string> Warnings { get; } = new List<string>();
         /// <summary>Seconds per phase, in the order they ran.</summary>
         public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
+    }
+
+    /// <summary>(Gᵀ G)_ff (upper triangle) and its right-hand sides, as the solve got them.</summary>
+    public sealed class LinearSystem
+    {
+        public CSparse.Storage.CompressedColumnStorage<double> Matrix { get; set; }
+        public double[][] RightHandSides { get; set; }
     }
 }
