@@ -57,12 +57,31 @@ namespace ExpressionBasis.Cli
                 var last = c.Rounds.Last();
                 output.WriteLine($"{label}: {positions.Length} vertices, {triangles.Length / 3} triangles; M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
                 output.WriteLine($"  correspondence {correspondence:F3} s ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                WriteRounds(c, output);
                 output.WriteLine($"  transfer through M {seconds:F3} s = {seconds / referenceSeconds:F2}x the same-topology transfer");
                 foreach (var kv in result.Timings) output.WriteLine($"    {kv.Key,-20}{kv.Value,8:F3}");
                 output.WriteLine($"    unknowns {result.FreeVertexCount}, pinned {result.PinnedCount}");
             }
+            {
+                // The whole head (every piece; the 68 landmarks mark the face) onto the 4x target.
+                var clock = Stopwatch.StartNew();
+                var c = MeshCorrespondence.Compute(full.Positions, full.Triangles, subdivided, sub.Triangles, markers, "landmarks");
+                double correspondence = clock.Elapsed.TotalSeconds;
+                var last = c.Rounds.Last();
+                output.WriteLine($"whole head ({full.VertexCount} vertices) onto re-tessellated, 4x vertices ({subdivided.Length}): M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
+                output.WriteLine($"  correspondence {correspondence:F3} s ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                WriteRounds(c, output);
+            }
             output.WriteLine($"peak memory (working set): {Process.GetCurrentProcess().PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
             return 0;
+        }
+
+        /// <summary>The correspondence solver's rounds (the rest of the correspondence is building M).</summary>
+        static void WriteRounds(MeshCorrespondence c, TextWriter output)
+        {
+            foreach (var r in c.Rounds)
+                output.WriteLine($"    round w_C {r.ClosestPointWeight,6:G}: {r.Seconds:F3} s, {r.ClosestPointCount} closest points, fit distance mean {r.MeanDistance:E2}");
+            output.WriteLine($"    rounds {c.Rounds.Sum(r => r.Seconds):F3} s in all");
         }
 
         /// <summary>Operator, factorization, right-hand sides and solve (not the measuring): the

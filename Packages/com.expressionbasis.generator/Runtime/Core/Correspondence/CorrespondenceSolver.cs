@@ -3,9 +3,7 @@ using System.Collections.Generic;
 using System.Diagnostics;
 using System.Linq;
 using System.Threading;
-using CSparse;
-using CSparse.Double.Factorization;
-using CSparse.Ordering;
+using System.Threading.Tasks;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.Gradients;
 using ExpressionBasis.Solve;
@@ -76,7 +74,10 @@ namespace ExpressionBasis.Correspondence
             var asm = ConstantTerms(sourceTriangles, valid, fourth, coefficients, neighbours, column, size, fixedValue, options);
             var a0 = asm.Matrix();
             var diagonal = LeastSquaresAssembler.DiagonalPositions(a0);
-            var ordering = AMD.Generate(a0, ColumnOrdering.MinimumDegreeAtPlusA);
+            // The rounds change only diagonal values: one ordering and symbolic analysis for all.
+            var symbolic = new CholeskySymbolic(a0);
+            var block = new double[3 * size];
+            var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = Environment.ProcessorCount };
 
             double edge = MeanEdgeLength(target, targetTriangles);
             var targetTree = new TriangleTree(target, targetTriangles);
@@ -104,43 +105,49 @@ namespace ExpressionBasis.Correspondence
                     var normals = MeshAdjacency.VertexNormals(deformed, sourceTriangles);
                     var sourceTree = new TriangleTree(deformed, sourceTriangles, valid);
                     double tolerance = MutualClosest.Tolerance * edge;
-                    for (int v = 0; v < n; v++)
+                    // The queries in parallel (each writes only its own vertex), the sums in vertex order.
+                    Parallel.For(0, n, parallel, v =>
                     {
-                        if (column[v] < 0) continue;
+                        if (column[v] < 0) return;
                         var hit = targetTree.Closest(deformed[v], normals[v], maxDistance, pieces.TargetTrianglePiece, pieces.TargetsForSourceVertex(v));
-                        if (!hit.Found) continue;
+                        if (!hit.Found) return;
                         if (MutualClosest.AnotherPartIsNearer(sourceTree, hit.Point, targetTree.Normal(hit.Triangle), hit.Distance, tolerance,
-                                                              pieces.SourceTrianglePiece, pieces.SourcePiecesOfTarget[pieces.TargetTrianglePiece[hit.Triangle]])) continue;
+                                                              pieces.SourceTrianglePiece, pieces.SourcePiecesOfTarget[pieces.TargetTrianglePiece[hit.Triangle]])) return;
                         closest[v] = hit.Point;
                         hasClosest[v] = true;
+                    });
+                    for (int v = 0; v < n; v++)
+                    {
+                        if (!hasClosest[v]) continue;
                         count++;
                         int c = column[v];
                         a.Values[diagonal[c]] += w;
-                        rx[c] += w * hit.Point.X;
-                        ry[c] += w * hit.Point.Y;
-                        rz[c] += w * hit.Point.Z;
+                        rx[c] += w * closest[v].X;
+                        ry[c] += w * closest[v].Y;
+                        rz[c] += w * closest[v].Z;
                     }
                 }
-                SparseCholesky chol;
-                try { chol = SparseCholesky.Create(a, ordering); }
-                catch (Exception e) when (!(e is OutOfMemoryException))
+                CholeskyFactor factor;
+                try { factor = new CholeskyFactor(symbolic, a); }
+                catch (NotPositiveDefiniteException e)
                 {
                     throw new InvalidOperationException("the correspondence system is singular: a piece of the source has no marker (" + e.Message + ")", e);
                 }
-                var sx = new double[size];
-                var sy = new double[size];
-                var sz = new double[size];
-                chol.Solve(rx, sx);
-                chol.Solve(ry, sy);
-                chol.Solve(rz, sz);
+                factor.Gather(rx, block, 0, 3);
+                factor.Gather(ry, block, 1, 3);
+                factor.Gather(rz, block, 2, 3);
+                factor.SolveBlock(block, 3);
+                factor.Scatter(block, 0, 3, rx);
+                factor.Scatter(block, 1, 3, ry);
+                factor.Scatter(block, 2, 3, rz);
                 for (int u = 0; u < unknowns; u++)
                 {
                     int c = column[u];
-                    x[u] = c >= 0 ? new Vec3(sx[c], sy[c], sz[c]) : fixedValue[u];
+                    x[u] = c >= 0 ? new Vec3(rx[c], ry[c], rz[c]) : fixedValue[u];
                 }
                 for (int v = 0; v < n; v++) deformed[v] = x[v];
 
-                var round = Measure(x, n, m, sourceTriangles, fourth, coefficients, neighbours, options, wc, w, closest, hasClosest, targetTree, targetDiagonal, inTriangle);
+                var round = Measure(x, n, m, sourceTriangles, fourth, coefficients, neighbours, options, wc, w, closest, hasClosest, targetTree, targetDiagonal, inTriangle, parallel);
                 round.ClosestPointCount = count;
                 round.Seconds = clock.Elapsed.TotalSeconds;
                 result.Rounds.Add(round);
@@ -209,7 +216,8 @@ namespace ExpressionBasis.Correspondence
 
         static CorrespondenceRound Measure(Vec3[] x, int n, int m, int[] tri, int[] fourth, Vec3[] coefficients,
                                            List<(int, int)> neighbours, CorrespondenceOptions o, double wc, double w,
-                                           Vec3[] closest, bool[] hasClosest, TriangleTree targetTree, double diagonal, bool[] fitted)
+                                           Vec3[] closest, bool[] hasClosest, TriangleTree targetTree, double diagonal, bool[] fitted,
+                                           ParallelOptions parallel)
         {
             Mat3 Gradient(int t)
             {
@@ -226,16 +234,23 @@ namespace ExpressionBasis.Correspondence
                 identity += (gradients[t] - Mat3.Identity).FrobeniusSquared;
             }
             foreach (var (i, j) in neighbours) smooth += (gradients[i] - gradients[j]).FrobeniusSquared;
+            // Distances to the target in parallel (each vertex its own), summed in vertex order.
+            var distance = new double[n];
+            Parallel.For(0, n, parallel, v =>
+            {
+                distance[v] = -1;
+                if (!fitted[v]) return; // left out (or only in degenerate triangles): not fitted
+                var hit = targetTree.Closest(x[v], Vec3.Zero);
+                if (hit.Found) distance[v] = hit.Distance;
+            });
             double sum = 0, max = 0;
             int measured = 0;
             for (int v = 0; v < n; v++)
             {
                 if (hasClosest[v]) close += (x[v] - closest[v]).LengthSquared;
-                if (!fitted[v]) continue; // left out (or only in degenerate triangles): not fitted
-                var hit = targetTree.Closest(x[v], Vec3.Zero);
-                if (!hit.Found) continue;
-                sum += hit.Distance;
-                max = Math.Max(max, hit.Distance);
+                if (distance[v] < 0) continue;
+                sum += distance[v];
+                max = Math.Max(max, distance[v]);
                 measured++;
             }
             return new CorrespondenceRound

@@ -1,4 +1,6 @@
+using System;
 using System.Collections.Generic;
+using System.Threading.Tasks;
 using ExpressionBasis.Geometry;
 
 namespace ExpressionBasis.Correspondence
@@ -39,25 +41,34 @@ namespace ExpressionBasis.Correspondence
             {
                 if (pairs.Add(((long)s << 32) | (uint)t)) (partner[t] ??= new List<int>()).Add(s);
             }
-            for (int t = 0; t < mt; t++)
+            // The closest-point queries in parallel (each its own triangle), the pairs added in
+            // triangle order as before, so M does not depend on the scheduling.
+            var parallel = new ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount };
+            var targetHit = new int[mt];
+            Parallel.For(0, mt, parallel, t =>
             {
-                if (!targetValid[t]) continue;
-                if (pieces != null && !pieces.IsMarkedTarget(pieces.TargetTrianglePiece[t])) continue; // no counterpart
+                targetHit[t] = -1;
+                if (!targetValid[t]) return;
+                if (pieces != null && !pieces.IsMarkedTarget(pieces.TargetTrianglePiece[t])) return; // no counterpart
                 var hit = sourceTree.Closest(Centroid(target, targetTriangles, t), targetTree.Normal(t), maxDistance,
                                              pieces?.SourceTrianglePiece, pieces?.SourcePiecesOfTarget[pieces.TargetTrianglePiece[t]]);
                 if (hit.Found && !MutualClosest.AnotherPartIsNearer(targetTree, hit.Point, sourceTree.Normal(hit.Triangle), hit.Distance, tolerance,
                                                                    pieces?.TargetTrianglePiece, pieces?.TargetPiecesOfSource[pieces.SourceTrianglePiece[hit.Triangle]]))
-                    Add(hit.Triangle, t);
-            }
-            for (int s = 0; s < ms; s++)
+                    targetHit[t] = hit.Triangle;
+            });
+            var sourceHit = new int[ms];
+            Parallel.For(0, ms, parallel, s =>
             {
-                if (!sourceValid[s]) continue;
+                sourceHit[s] = -1;
+                if (!sourceValid[s]) return;
                 var hit = targetTree.Closest(Centroid(deformedSource, sourceTriangles, s), sourceTree.Normal(s), maxDistance,
                                              pieces?.TargetTrianglePiece, pieces?.TargetPiecesOfSource[pieces.SourceTrianglePiece[s]]);
                 if (hit.Found && !MutualClosest.AnotherPartIsNearer(sourceTree, hit.Point, targetTree.Normal(hit.Triangle), hit.Distance, tolerance,
                                                                    pieces?.SourceTrianglePiece, pieces?.SourcePiecesOfTarget[pieces.TargetTrianglePiece[hit.Triangle]]))
-                    Add(s, hit.Triangle);
-            }
+                    sourceHit[s] = hit.Triangle;
+            });
+            for (int t = 0; t < mt; t++) if (targetHit[t] >= 0) Add(targetHit[t], t);
+            for (int s = 0; s < ms; s++) if (sourceHit[s] >= 0) Add(s, sourceHit[s]);
 
             // Uncovered target triangles: ring by ring from the covered ones, at most `rings` rings.
             var neighbours = MeshAdjacency.NeighbourLists(targetTriangles, targetValid);
@@ -136,13 +147,19 @@ namespace ExpressionBasis.Correspondence
             var start = new int[n + 1];
             var vertex = new List<int>(3 * n);
             var weight = new List<double>(3 * n);
-            for (int v = 0; v < n; v++)
+            var hits = new SurfacePoint[n];
+            Parallel.For(0, n, new ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount }, v =>
             {
                 var allowed = pieces?.SourcesForTargetVertex(v);
                 if (allowed != null && System.Array.IndexOf(allowed, true) < 0) allowed = null; // no counterpart: the nearest transferred piece
                 var hit = tree.Closest(target[v], normals[v], double.PositiveInfinity, pieces?.SourceTrianglePiece, allowed);
                 if (!hit.Found) hit = tree.Closest(target[v], Vec3.Zero, double.PositiveInfinity, pieces?.SourceTrianglePiece, allowed);
                 if (!hit.Found) hit = tree.Closest(target[v], Vec3.Zero);
+                hits[v] = hit;
+            });
+            for (int v = 0; v < n; v++)
+            {
+                var hit = hits[v];
                 if (hit.Found)
                 {
                     vertex.Add(sourceTriangles[3 * hit.Triangle]); weight.Add(hit.U);

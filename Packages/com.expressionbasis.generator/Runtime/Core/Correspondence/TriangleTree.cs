@@ -27,7 +27,13 @@ namespace ExpressionBasis.Correspondence
         readonly int[] _tri;
         readonly Vec3[] _normal; // unit normals; zero for degenerate triangles
         readonly int[] _order;   // triangle ids, permuted so each node covers a contiguous range
-        readonly List<Node> _nodes = new List<Node>();
+        readonly List<Node> _building = new List<Node>();
+        // For the queries, by place in _order: the nodes as an array, each leaf triangle's corners
+        // and normal side by side, so that a query reads contiguous memory and allocates nothing.
+        readonly Node[] _nodes;
+        readonly Vec3[] _corner; // 3 per place
+        readonly Vec3[] _placeNormal;
+        readonly int _depth;
 
         struct Node
         {
@@ -54,12 +60,24 @@ namespace ExpressionBasis.Correspondence
                 if (use == null || use[t]) ids.Add(t);
             }
             _order = ids.ToArray();
-            if (_order.Length > 0) Build(0, _order.Length, centroid);
+            if (_order.Length > 0) _depth = Build(0, _order.Length, centroid, 1);
+            _nodes = _building.ToArray();
+            _building = null;
+            _corner = new Vec3[3 * _order.Length];
+            _placeNormal = new Vec3[_order.Length];
+            for (int i = 0; i < _order.Length; i++)
+            {
+                int t = _order[i];
+                for (int k = 0; k < 3; k++) _corner[3 * i + k] = positions[triangles[3 * t + k]];
+                _placeNormal[i] = _normal[t];
+            }
         }
 
         public Vec3 Normal(int triangle) => _normal[triangle];
 
-        int Build(int start, int count, Vec3[] centroid)
+        /// <summary>Builds the node over _order[start, start + count); returns the depth of its subtree
+        /// counted from <paramref name="level"/> (the node's own level).</summary>
+        int Build(int start, int count, Vec3[] centroid, int level)
         {
             var node = new Node { Start = start, Count = count, Left = -1, Right = -1 };
             Vec3 lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue), hi = -lo;
@@ -78,20 +96,20 @@ namespace ExpressionBasis.Correspondence
             }
             node.Min = lo;
             node.Max = hi;
-            int index = _nodes.Count;
-            _nodes.Add(node);
-            if (count <= 8) return index;
+            int index = _building.Count;
+            _building.Add(node);
+            if (count <= 8) return level;
             // Split at the median of the widest axis of the centroids.
             var extent = chi - clo;
             int axis = extent.X >= extent.Y && extent.X >= extent.Z ? 0 : extent.Y >= extent.Z ? 1 : 2;
             Array.Sort(_order, start, count, Comparer<int>.Create((x, y) => centroid[x][axis].CompareTo(centroid[y][axis])));
             int half = count / 2;
-            int left = Build(start, half, centroid);
-            int right = Build(start + half, count - half, centroid);
-            node.Left = left;
-            node.Right = right;
-            _nodes[index] = node;
-            return index;
+            node.Left = _building.Count;
+            int depth = Build(start, half, centroid, level + 1);
+            node.Right = _building.Count;
+            depth = Math.Max(depth, Build(start + half, count - half, centroid, level + 1));
+            _building[index] = node;
+            return depth;
         }
 
         /// <summary>
@@ -107,23 +125,30 @@ namespace ExpressionBasis.Correspondence
         public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance, int[] trianglePiece, bool[] allowedPieces)
         {
             var best = new SurfacePoint { Triangle = -1, Distance = maxDistance };
-            if (_nodes.Count == 0) return best;
+            if (_nodes.Length == 0) return best;
             bool filter = normal.LengthSquared > 0;
             double best2 = maxDistance * maxDistance;
-            var stack = new Stack<int>();
-            stack.Push(0);
-            while (stack.Count > 0)
+            // Depth-first with an explicit stack of (node, its box's squared distance): at most
+            // one pending sibling per level, so depth + 1 places suffice.
+            Span<int> stack = stackalloc int[_depth + 1];
+            Span<double> stackDistance = stackalloc double[_depth + 1];
+            int top = 0;
+            double rootDistance = BoxDistanceSquared(query, _nodes[0].Min, _nodes[0].Max);
+            if (rootDistance < best2) { stack[0] = 0; stackDistance[0] = rootDistance; top = 1; }
+            var nodes = _nodes;
+            while (top > 0)
             {
-                var node = _nodes[stack.Pop()];
-                if (BoxDistanceSquared(query, node.Min, node.Max) >= best2) continue;
+                top--;
+                if (stackDistance[top] >= best2) continue;
+                ref readonly Node node = ref nodes[stack[top]];
                 if (node.Left < 0)
                 {
-                    for (int i = node.Start; i < node.Start + node.Count; i++)
+                    for (int i = node.Start, end = node.Start + node.Count; i < end; i++)
                     {
+                        if (filter && !(Vec3.Dot(_placeNormal[i], normal) > 0)) continue;
                         int t = _order[i];
-                        if (filter && !(Vec3.Dot(_normal[t], normal) > 0)) continue;
                         if (allowedPieces != null && !allowedPieces[trianglePiece[t]]) continue;
-                        var q = ClosestPointOnTriangle.Find(query, _p[_tri[3 * t]], _p[_tri[3 * t + 1]], _p[_tri[3 * t + 2]], out double u, out double v, out double w);
+                        var q = ClosestPointOnTriangle.Find(query, _corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
                         double d2 = (q - query).LengthSquared;
                         if (d2 < best2)
                         {
@@ -133,12 +158,15 @@ namespace ExpressionBasis.Correspondence
                     }
                     continue;
                 }
-                // Visit the nearer child first so the bound tightens early.
-                var l = _nodes[node.Left];
-                var r = _nodes[node.Right];
+                // Visit the nearer child first so the bound tightens early; a child no nearer
+                // than the best so far is never pushed (the bound only shrinks).
+                ref readonly Node l = ref nodes[node.Left];
+                ref readonly Node r = ref nodes[node.Right];
                 double dl = BoxDistanceSquared(query, l.Min, l.Max), dr = BoxDistanceSquared(query, r.Min, r.Max);
-                if (dl < dr) { stack.Push(node.Right); stack.Push(node.Left); }
-                else { stack.Push(node.Left); stack.Push(node.Right); }
+                int near = node.Left, far = node.Right;
+                if (!(dl < dr)) { near = node.Right; far = node.Left; (dl, dr) = (dr, dl); }
+                if (dr < best2) { stack[top] = far; stackDistance[top] = dr; top++; }
+                if (dl < best2) { stack[top] = near; stackDistance[top] = dl; top++; }
             }
             return best;
         }
