@@ -1,11 +1,14 @@
 using System;
+using System.Threading;
+using System.Threading.Tasks;
 using CSparse.Storage;
 
 namespace ExpressionBasis.Solve
 {
     /// <summary>
     /// The numeric half: L with P A Pᵀ = L Lᵀ (up-looking, row by row, Davis, Direct Methods for
-    /// Sparse Linear Systems, §4.2), and solves of blocks of right-hand sides at once.
+    /// Sparse Linear Systems, §4.2; independent subtrees of the elimination tree on separate
+    /// cores, <see cref="CholeskySchedule"/>), and solves of blocks of right-hand sides at once.
     /// <para>
     /// Why our own and not CSparse's SparseCholesky: CSparse keeps L private and solves one
     /// right-hand side at a time through a scratch vector inside the factorization object, so
@@ -24,11 +27,13 @@ namespace ExpressionBasis.Solve
 
         public CholeskySymbolic Symbolic => _symbolic;
         public int Size => _symbolic.Size;
+        /// <summary>Cores that factored subtrees side by side (1: all rows in one sequence).</summary>
+        public int FactorWorkers { get; private set; } = 1;
 
         /// <summary>Factors <paramref name="upper"/>, whose pattern must be the one
         /// <paramref name="symbolic"/> was made from; throws <see cref="NotPositiveDefiniteException"/>
         /// when a pivot is not positive.</summary>
-        public CholeskyFactor(CholeskySymbolic symbolic, CompressedColumnStorage<double> upper)
+        public CholeskyFactor(CholeskySymbolic symbolic, CompressedColumnStorage<double> upper, int maxThreads = 0)
         {
             _symbolic = symbolic ?? throw new ArgumentNullException(nameof(symbolic));
             if (upper == null) throw new ArgumentNullException(nameof(upper));
@@ -38,54 +43,90 @@ namespace ExpressionBasis.Solve
             var lp = symbolic.LColumns;
             _rows = new int[lp[n]];
             _values = new double[lp[n]];
-            Factorize(upper.Values);
+            Factorize(upper.Values, maxThreads > 0 ? maxThreads : Environment.ProcessorCount);
         }
 
-        void Factorize(double[] aValues)
+        void Factorize(double[] aValues, int threads)
+        {
+            var s = _symbolic;
+            int n = s.Size;
+            var cx = new double[s.CRows.Length];
+            var entry = s.CEntryOfA;
+            for (int p = 0; p < entry.Length; p++)
+                if (entry[p] >= 0) cx[entry[p]] = aValues[p];
+            var fill = new int[n]; // next free place in each column of L
+            Array.Copy(s.LColumns, fill, n);
+
+            var schedule = s.Schedule(threads);
+            FactorWorkers = Math.Max(1, schedule.Workers.Length);
+            var workspace = new Workspace(n);
+            int failed = int.MaxValue;
+            if (schedule.Workers.Length > 0)
+            {
+                Parallel.For(0, schedule.Workers.Length, new ParallelOptions { MaxDegreeOfParallelism = schedule.Workers.Length }, w =>
+                {
+                    var rows = schedule.Workers[w];
+                    var own = w == 0 ? workspace : new Workspace(n);
+                    foreach (int k in rows)
+                        if (!FactorRow(k, cx, fill, own)) { InterlockedMin(ref failed, k); return; }
+                });
+            }
+            if (failed == int.MaxValue)
+                foreach (int k in schedule.Top)
+                    if (!FactorRow(k, cx, fill, workspace)) { failed = k; break; }
+            if (failed != int.MaxValue) throw new NotPositiveDefiniteException(failed);
+        }
+
+        static void InterlockedMin(ref int target, int value)
+        {
+            int seen;
+            while (value < (seen = Volatile.Read(ref target)) && Interlocked.CompareExchange(ref target, value, seen) != seen) { }
+        }
+
+        /// <summary>One worker's scratch: row k of L scattered (zero between rows), its pattern, marks.</summary>
+        sealed class Workspace
+        {
+            public readonly double[] X;
+            public readonly int[] Pattern; // pattern of row k: Pattern[top..n) in topological order
+            public readonly int[] Mark;    // Mark[i] == k + 1: i already on row k's pattern
+            public Workspace(int n) { X = new double[n]; Pattern = new int[n]; Mark = new int[n]; }
+        }
+
+        /// <summary>Row k of L: solve L(0:k−1, 0:k−1) l = C(0:k−1, k) over row k's pattern, then
+        /// the pivot. False when the pivot is not positive.</summary>
+        bool FactorRow(int k, double[] cx, int[] fill, Workspace ws)
         {
             var s = _symbolic;
             int n = s.Size;
             var cp = s.CColumns;
             var ci = s.CRows;
-            var parent = s.Parent;
             var lp = s.LColumns;
             var li = _rows;
             var lx = _values;
-            var cx = new double[ci.Length];
-            var entry = s.CEntryOfA;
-            for (int p = 0; p < entry.Length; p++)
-                if (entry[p] >= 0) cx[entry[p]] = aValues[p];
-
-            var fill = new int[n];     // next free place in each column of L
-            Array.Copy(lp, fill, n);
-            var x = new double[n];     // row k of L, scattered; zero between rows
-            var pattern = new int[n];  // pattern of row k: pattern[top..n) in topological order
-            var mark = new int[n];     // mark[i] == k + 1: i already on row k's pattern
-            for (int k = 0; k < n; k++)
+            var x = ws.X;
+            var pattern = ws.Pattern;
+            int top = CholeskySymbolic.Reach(k, cp, ci, s.Parent, pattern, ws.Mark);
+            for (int p = cp[k]; p < cp[k + 1]; p++)
+                if (ci[p] <= k) x[ci[p]] = cx[p];
+            double d = x[k];
+            x[k] = 0;
+            for (; top < n; top++)
             {
-                int top = CholeskySymbolic.Reach(k, cp, ci, parent, pattern, mark);
-                for (int p = cp[k]; p < cp[k + 1]; p++)
-                    if (ci[p] <= k) x[ci[p]] = cx[p];
-                double d = x[k];
-                x[k] = 0;
-                // Solve L(0:k−1, 0:k−1) l = C(0:k−1, k) over the pattern; l is row k of L.
-                for (; top < n; top++)
-                {
-                    int i = pattern[top];
-                    double lki = x[i] / lx[lp[i]];
-                    x[i] = 0;
-                    int end = fill[i];
-                    for (int p = lp[i] + 1; p < end; p++) x[li[p]] -= lx[p] * lki;
-                    d -= lki * lki;
-                    int q = fill[i]++;
-                    li[q] = k;
-                    lx[q] = lki;
-                }
-                if (!(d > 0)) throw new NotPositiveDefiniteException(k);
-                int diagonal = fill[k]++;
-                li[diagonal] = k;
-                lx[diagonal] = Math.Sqrt(d);
+                int i = pattern[top];
+                double lki = x[i] / lx[lp[i]];
+                x[i] = 0;
+                int end = fill[i];
+                for (int p = lp[i] + 1; p < end; p++) x[li[p]] -= lx[p] * lki;
+                d -= lki * lki;
+                int q = fill[i]++;
+                li[q] = k;
+                lx[q] = lki;
             }
+            if (!(d > 0)) return false;
+            int diagonal = fill[k]++;
+            li[diagonal] = k;
+            lx[diagonal] = Math.Sqrt(d);
+            return true;
         }
 
         /// <summary>

@@ -31,6 +31,24 @@ namespace ExpressionBasis.Solve
         internal int EntryCount { get; }
         public int FactorNonZeros => LColumns[Size];
 
+        CholeskySchedule _schedule;
+        int _scheduleThreads;
+        readonly object _scheduleLock = new object();
+
+        /// <summary>The rows' split among <paramref name="threads"/> workers, worked out once per thread count.</summary>
+        internal CholeskySchedule Schedule(int threads)
+        {
+            lock (_scheduleLock)
+            {
+                if (_schedule == null || _scheduleThreads != threads)
+                {
+                    _schedule = CholeskySchedule.For(Parent, LColumns, threads);
+                    _scheduleThreads = threads;
+                }
+                return _schedule;
+            }
+        }
+
         /// <summary>Analyses <paramref name="upper"/> (only entries on and above the diagonal are read),
         /// ordered by <paramref name="ordering"/> (a permutation; null: AMD on A + Aᵀ).</summary>
         public CholeskySymbolic(CompressedColumnStorage<double> upper, int[] ordering = null)

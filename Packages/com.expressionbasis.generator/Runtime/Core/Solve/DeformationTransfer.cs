@@ -100,7 +100,7 @@ namespace ExpressionBasis.Solve
             Phase("gradient operator");
 
             progress?.Invoke("factorization", 0);
-            var system = new FactoredSystem(normal.Matrix);
+            var system = new FactoredSystem(normal.Matrix, options.Threads);
             result.FactorNonZeros = system.FactorNonZeros;
             Phase("factorization");
 

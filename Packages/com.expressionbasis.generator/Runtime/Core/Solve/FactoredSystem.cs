@@ -22,14 +22,15 @@ namespace ExpressionBasis.Solve
         public int Size { get; }
         public int FactorNonZeros => _factor?.Symbolic.FactorNonZeros ?? 0;
 
-        /// <summary>Factors <paramref name="upper"/>; null (no unknowns) gives an empty system.</summary>
-        public FactoredSystem(CompressedColumnStorage<double> upper)
+        /// <summary>Factors <paramref name="upper"/> on at most <paramref name="maxThreads"/> cores
+        /// (0: all); null (no unknowns) gives an empty system.</summary>
+        public FactoredSystem(CompressedColumnStorage<double> upper, int maxThreads = 0)
         {
             Size = upper?.ColumnCount ?? 0;
             if (Size == 0) return;
             try
             {
-                _factor = new CholeskyFactor(new CholeskySymbolic(upper), upper);
+                _factor = new CholeskyFactor(new CholeskySymbolic(upper), upper, maxThreads);
             }
             catch (NotPositiveDefiniteException e)
             {

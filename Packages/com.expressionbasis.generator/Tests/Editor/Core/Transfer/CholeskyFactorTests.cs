@@ -80,6 +80,59 @@ namespace ExpressionBasis.Tests.Transfer
                 }
         }
 
+        /// <summary>A grid's Laplacian with random positive weights plus a positive diagonal:
+        /// a bushy elimination tree, as the meshes give.</summary>
+        static CompressedColumnStorage<double> RandomGrid(int side, int seed)
+        {
+            var random = new Random(seed);
+            int n = side * side;
+            var coo = new CoordinateStorage<double>(n, n, 3 * n);
+            var diagonal = new double[n];
+            for (int r = 0; r < side; r++)
+                for (int c = 0; c < side; c++)
+                {
+                    int i = r * side + c;
+                    foreach (int j in new[] { c + 1 < side ? i + 1 : -1, r + 1 < side ? i + side : -1 })
+                    {
+                        if (j < 0) continue;
+                        double w = 0.5 + random.NextDouble();
+                        coo.At(i, j, -w);
+                        diagonal[i] += w;
+                        diagonal[j] += w;
+                    }
+                }
+            for (int i = 0; i < n; i++) coo.At(i, i, diagonal[i] + 0.01 * random.NextDouble());
+            return CompressedColumnStorage<double>.OfIndexed(coo, false);
+        }
+
+        [Test]
+        public void SubtreesFactoredOnTwoCoresGiveTheSameFactorToTheLastBit()
+        {
+            var a = RandomGrid(70, 2);
+            var symbolic = new CholeskySymbolic(a);
+            var one = new CholeskyFactor(symbolic, a, 1);
+            var two = new CholeskyFactor(symbolic, a, 2);
+            Assert.That(one.FactorWorkers, Is.EqualTo(1));
+            Assert.That(two.FactorWorkers, Is.EqualTo(2), "a grid's elimination tree splits into two subtrees");
+            int n = a.ColumnCount;
+            var rhs = Enumerable.Range(0, n).Select(i => Math.Cos(0.1 * i)).ToArray();
+            double[] Solve(CholeskyFactor f)
+            {
+                var block = new double[n];
+                f.Gather(rhs, block, 0, 1);
+                f.SolveBlock(block, 1);
+                var x = new double[n];
+                f.Scatter(block, 0, 1, x);
+                return x;
+            }
+            var x1 = Solve(one);
+            var x2 = Solve(two);
+            for (int i = 0; i < n; i++) Assert.That(x2[i], Is.EqualTo(x1[i]), $"row {i}");
+            var expected = new double[n];
+            SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
+            for (int i = 0; i < n; i++) Assert.That(x2[i], Is.EqualTo(expected[i]).Within(1e-12 * expected.Max(Math.Abs)), $"against CSparse, row {i}");
+        }
+
         [Test]
         public void ValuesChangeWithoutANewAnalysis()
         {
