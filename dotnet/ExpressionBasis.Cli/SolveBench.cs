@@ -36,7 +36,7 @@ namespace ExpressionBasis.Cli
             double ours = double.MaxValue, oursOne = double.MaxValue, csparse = double.MaxValue, reference = double.MaxValue;
             long referenceNonZeros = 0;
             double[][] oursX = null, referenceX = null;
-            int ourNonZeros = 0;
+            int ourNonZeros = 0, workers = 1;
             try
             {
                 for (int i = 0; i < Repeats; i++)
@@ -49,6 +49,7 @@ namespace ExpressionBasis.Cli
                         f.SolveInPlace(columns, threads);
                         double s = clock.Elapsed.TotalSeconds;
                         ourNonZeros = f.FactorNonZeros;
+                        if (threads == 0) workers = f.FactorWorkers;
                         if (threads == 0) { ours = Math.Min(ours, s); oursX = columns; }
                         else oursOne = Math.Min(oursOne, s);
                     }
@@ -69,9 +70,9 @@ namespace ExpressionBasis.Cli
             finally { cholmod?.Dispose(); }
 
             output.WriteLine($"sparse solve (factor + {b.Length} right-hand sides, {n} unknowns; fastest of {Repeats}):");
-            output.WriteLine($"  ours, {Environment.ProcessorCount} cores      {ours,8:F3} s   (factor nnz {ourNonZeros})");
-            output.WriteLine($"  ours, 1 core          {oursOne,8:F3} s");
-            output.WriteLine($"  CSparse, 1 core, one right-hand side at a time {csparse:F3} s");
+            output.WriteLine($"  ours, {Environment.ProcessorCount} cores          {ours,8:F3} s   (factor nnz {ourNonZeros}, factored on {workers} cores)");
+            output.WriteLine($"  ours, 1 core             {oursOne,8:F3} s");
+            output.WriteLine($"  CSparse, 1 core, one right-hand side at a time {csparse:F3} s (the solve before: today's factorization, no blocks)");
             if (cholmod == null) { output.WriteLine($"  CHOLMOD simplicial: not run: {why}"); return; }
             double difference = 0, scale = 0;
             for (int c = 0; c < b.Length; c++)

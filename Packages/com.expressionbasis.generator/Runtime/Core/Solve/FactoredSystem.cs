@@ -21,6 +21,8 @@ namespace ExpressionBasis.Solve
         readonly CholeskyFactor _factor;
         public int Size { get; }
         public int FactorNonZeros => _factor?.Symbolic.FactorNonZeros ?? 0;
+        /// <summary>Cores that factored independent subtrees side by side (1: one sequence).</summary>
+        public int FactorWorkers => _factor?.FactorWorkers ?? 1;
 
         /// <summary>Factors <paramref name="upper"/> on at most <paramref name="maxThreads"/> cores
         /// (0: all); null (no unknowns) gives an empty system.</summary>
