@@ -27,11 +27,14 @@ Runs generate and prints the time of each phase (read, gradient operator, factor
 solve, write) and the peak memory. --ict DIR runs the ICT Face Model from DIR: its 57
 expression meshes of the generic neutral onto neutral + Σ wᵢ (identityᵢ − neutral) over
 identity000–009 with fixed seeded weights. Unless --no-reference, it then times a
-per-expression factorization on the same input for comparison.
+per-expression factorization on the same input for comparison, and the sparse solve
+(factor + all right-hand sides of the job's own system) against CHOLMOD's simplicial
+Cholesky where the system has libcholmod 3 (Debian: libcholmod3).
 --ict-face DIR times the different-topology path on the ICT face (vertices 0–9408): the
 correspondence from the 68 landmarks onto a re-tessellated copy of a seeded identity, the
 transfer of all 57 expressions through M against the same-topology transfer of that face,
-and both again for a target with 4× the vertices (midpoint subdivision).";
+and both again for a target with 4× the vertices (midpoint subdivision), then the whole head
+onto that target; with the time of each round of the correspondence solver.";
 
         public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err)
         {
