@@ -104,7 +104,7 @@ namespace ExpressionBasis.Solve
             Phase("gradient operator");
 
             progress?.Invoke("factorization", 0);
-            var system = new FactoredSystem(normal.Matrix);
+            var system = new FactoredSystem(normal.Matrix, options.Threads);
             result.FactorNonZeros = system.FactorNonZeros;
             Phase("factorization");
 
@@ -130,6 +130,9 @@ namespace ExpressionBasis.Solve
                 progress?.Invoke("source gradients", Interlocked.Increment(ref done) / (double)shapeCount);
             });
             Phase("source gradients");
+
+            if (options.KeepLinearSystem)
+                result.LinearSystem = new LinearSystem { Matrix = normal.Matrix?.Clone(true), RightHandSides = Array.ConvertAll(columns, c => (double[])c.Clone()) };
 
             // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
             // equality constraints on the same factorization, applied between the two halves of

@@ -9,10 +9,10 @@ using NUnit.Framework;
 
 namespace ExpressionBasis.Tests.Transfer
 {
-    /// <summary>The own factorization (<see cref="SimplicialCholesky"/>) against CSparse's on the
+    /// <summary>The factorization (<see cref="FactoredSystem"/>, <see cref="CholeskyFactor"/>) against CSparse's on the
     /// same matrices: a mesh Laplacian-like matrix, and one with entries spanning eight orders of
     /// magnitude (as slivers give); the split halves and the sparse forward solve against the whole.</summary>
-    public class SimplicialCholeskyTests
+    public class FactoredSystemHalvesTests
     {
         /// <summary>The upper triangle of a random sparse symmetric positive definite matrix: a
         /// grid graph's weighted Laplacian plus a diagonal shift, weights 10^[−spread, 0].</summary>
