@@ -1,3 +1,4 @@
+using System;
 using System.Collections.Generic;
 using ExpressionBasis.Geometry;
 
@@ -23,6 +24,18 @@ namespace ExpressionBasis.Meshes
         int _currentGroup = -1;
 
         public ObjMeshBuilder(string name) { _name = name; }
+
+        /// <summary><paramref name="statements"/>: about how many vertices and faces to make room for.</summary>
+        public ObjMeshBuilder(string name, int statements)
+        {
+            _name = name;
+            int n = Math.Max(16, statements);
+            _positions.Capacity = n / 2;
+            _texCoords.Capacity = n;
+            _faceStart.Capacity = n / 2;
+            _cornerP.Capacity = _cornerT.Capacity = _cornerN.Capacity = 2 * n;
+            _faceLine.Capacity = _faceMaterial.Capacity = _faceGroup.Capacity = n / 2;
+        }
 
         public int PositionCount => _positions.Count;
         public int TexCoordCount => _texCoords.Count / 2;

@@ -19,51 +19,62 @@ namespace ExpressionBasis.Meshes
     /// </summary>
     internal static class ObjReader
     {
-        // Per-thread buffers reused across files: a head's 59 files would otherwise allocate
-        // half a gigabyte of short-lived large-object arrays.
-        [ThreadStatic] static byte[] _bytes;
-        [ThreadStatic] static char[] _chars;
-
-        public static ObjMesh ReadFile(string path, bool keepLayout)
+        /// <param name="buffers">Where the file's bytes go: a run reading many files passes one
+        /// pool, holding at most one buffer per file read at once; null allocates one for this file.</param>
+        public static ObjMesh ReadFile(string path, bool keepLayout, ReadBuffers buffers = null)
         {
             int length;
-            byte[] bytes;
+            byte[] bytes = null;
             try
             {
-                using (var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, 1, FileOptions.SequentialScan))
+                try
                 {
-                    long size = stream.Length;
-                    if (size > int.MaxValue / 2) throw new ObjFormatException(path, 0, $"is {size} bytes: too large for an OBJ mesh");
-                    length = (int)size;
-                    bytes = _bytes != null && _bytes.Length >= length ? _bytes : (_bytes = new byte[Math.Max(length, 1 << 16)]);
-                    int read = 0;
-                    while (read < length)
+                    using (var stream = new FileStream(path, FileMode.Open, FileAccess.Read, FileShare.Read, 1, FileOptions.SequentialScan))
                     {
-                        int r = stream.Read(bytes, read, length - read);
-                        if (r <= 0) break;
-                        read += r;
+                        long size = stream.Length;
+                        if (size > int.MaxValue / 2) throw new ObjFormatException(path, 0, $"is {size} bytes: too large for an OBJ mesh");
+                        length = (int)size;
+                        bytes = buffers != null ? buffers.Rent(length) : new byte[Math.Max(length, 1)];
+                        int read = 0;
+                        while (read < length)
+                        {
+                            int r = stream.Read(bytes, read, length - read);
+                            if (r <= 0) break;
+                            read += r;
+                        }
+                        length = read;
                     }
-                    length = read;
                 }
+                catch (IOException e)
+                {
+                    throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
+                }
+                catch (UnauthorizedAccessException e)
+                {
+                    throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
+                }
+                int offset = length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
+                var positionLines = new List<int>();
+                // Without the layout, nearly every file takes the byte path; whatever it cannot read
+                // exactly as the text path would (errors included) the text path reads.
+                var mesh = keepLayout ? null : ObjByteReader.TryParse(bytes, offset, length - offset, path, positionLines);
+                if (mesh == null)
+                {
+                    positionLines.Clear(); // what the byte path found before it gave up
+                    CheckNotBinary(bytes, length, path);
+                    // Bytes that are not UTF-8 (a Latin-1 comment, a Shift-JIS group name) are kept as
+                    // RawUtf8's stand-in chars, so the writer gives them back byte for byte.
+                    char[] chars = null;
+                    int charCount = RawUtf8.Decode(bytes, offset, length - offset, ref chars);
+                    mesh = Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout, positionLines);
+                }
+                CoordinateRange.Check(mesh, path, positionLines);
+                return mesh;
             }
-            catch (IOException e)
+            finally
             {
-                throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
+                if (buffers != null && bytes != null) buffers.Return(bytes);
             }
-            catch (UnauthorizedAccessException e)
-            {
-                throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
-            }
-            CheckNotBinary(bytes, length, path);
-            int offset = length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
-            // Bytes that are not UTF-8 (a Latin-1 comment, a Shift-JIS group name) are kept as
-            // RawUtf8's stand-in chars, so the writer gives them back byte for byte.
-            int charCount = RawUtf8.Decode(bytes, offset, length - offset, ref _chars);
-            var chars = _chars;
-            var positionLines = new List<int>();
-            var mesh = Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout, positionLines);
-            CoordinateRange.Check(mesh, path, positionLines);
-            return mesh;
         }
 
         static void CheckNotBinary(byte[] bytes, int length, string name)
@@ -319,6 +330,13 @@ namespace ExpressionBasis.Meshes
                 exponent += negativeExponent ? -e : e;
             }
             if (i != n) return false;
+            return FastValue(mantissa, exponent, negative, out value);
+        }
+
+        /// <summary>The fast path's m × 10^e, exact where the path applies; false elsewhere.</summary>
+        internal static bool FastValue(ulong mantissa, int exponent, bool negative, out double value)
+        {
+            value = 0;
             double m = mantissa;
             if (mantissa == 0) value = 0;
             else if (exponent == 0) value = m;

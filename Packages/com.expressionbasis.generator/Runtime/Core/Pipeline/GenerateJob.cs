@@ -108,19 +108,24 @@ namespace ExpressionBasis.Pipeline
             var shapes = new Vec3[q.ShapeFiles.Count][];
             ObjMesh source = null, target = null;
             int read = 0;
-            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = q.Transfer.Threads > 0 ? q.Transfer.Threads : -1 };
+            // One loop over every file, bounded (--threads, else the cores), so that at most that
+            // many files are in memory as bytes at once; they share the buffers. The target, read
+            // with its layout by the slower text path, goes first.
+            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = Threads(q.Transfer.Threads) };
+            var buffers = new ReadBuffers();
+            int first = q.TargetObjFile != null ? 0 : 1;
             try
             {
-                System.Threading.Tasks.Parallel.Invoke(parallel,
-                    () => source = ObjMesh.Read(q.SourceNeutralFile, keepLayout: false),
-                    () => { if (q.TargetObjFile != null) target = ObjMesh.Read(q.TargetObjFile, keepLayout: true); },
-                    () => System.Threading.Tasks.Parallel.For(0, q.ShapeFiles.Count, parallel, i =>
-                    {
-                        shapes[i] = ObjMesh.Read(q.ShapeFiles[i], keepLayout: false).Positions;
-                        int n = Interlocked.Increment(ref read);
-                        if (n % 16 == 0) Log.WriteLine($"  read {n}/{q.ShapeFiles.Count} expressions");
-                        Report("reading", (double)n / q.ShapeFiles.Count);
-                    }));
+                System.Threading.Tasks.Parallel.For(first, q.ShapeFiles.Count + 2, parallel, k =>
+                {
+                    if (k == 0) { target = ObjReader.ReadFile(q.TargetObjFile, keepLayout: true, buffers); return; }
+                    if (k == 1) { source = ObjReader.ReadFile(q.SourceNeutralFile, keepLayout: false, buffers); return; }
+                    int i = k - 2;
+                    shapes[i] = ObjReader.ReadFile(q.ShapeFiles[i], keepLayout: false, buffers).Positions;
+                    int n = Interlocked.Increment(ref read);
+                    if (n % 16 == 0) Log.WriteLine($"  read {n}/{q.ShapeFiles.Count} expressions");
+                    Report("reading", (double)n / q.ShapeFiles.Count);
+                });
             }
             catch (AggregateException e)
             {
@@ -144,6 +149,10 @@ namespace ExpressionBasis.Pipeline
                 r.TargetTriangles = q.TargetMesh.Triangles;
             }
         }
+
+        /// <summary>A parallel loop's bound: --threads where given, else the cores (never the
+        /// pool's size, which grows under load).</summary>
+        public static int Threads(int requested) => requested > 0 ? requested : Environment.ProcessorCount;
 
         // ---- correspondence -------------------------------------------------------------------
 

@@ -1,0 +1,254 @@
+using System;
+using System.Collections.Generic;
+using System.Globalization;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Meshes
+{
+    /// <summary>
+    /// The reader's fast path for a file read without its layout (source neutral and expressions):
+    /// parses the UTF-8 bytes in place, with no decoding to chars, no per-line strings and no
+    /// per-line spans of spans. It takes only what it can read exactly as
+    /// <see cref="ObjReader"/>'s text path would (plain ASCII statements separated by spaces, tabs
+    /// or form feeds; v, vt, vn, f, usemtl, g, o; comments in any bytes) and gives up, returning
+    /// null, at anything else: a backslash continuation, a '#' after data, a byte that is not
+    /// ASCII outside a comment, a control byte, a number or index that does not parse, a face
+    /// whose corners differ in form, a forward index past the end. The text path then reads the
+    /// whole file again, so every error keeps its file, line and wording, and every unusual file
+    /// reads as before. Reading the ICT head's 59 files is almost all this path.
+    /// </summary>
+    internal static class ObjByteReader
+    {
+        const byte Space = (byte)' ', Tab = (byte)'\t', FormFeed = 0x0C, Lf = (byte)'\n', Cr = (byte)'\r';
+
+        /// <summary>The mesh in <paramref name="bytes"/>[start, start + length), or null where the
+        /// text path must read it. <paramref name="positionLines"/> receives each `v` line's number
+        /// (cleared first).</summary>
+        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, List<int> positionLines)
+        {
+            positionLines.Clear();
+            // About 40 bytes a statement in exported OBJ files: enough room that the lists rarely grow.
+            var b = new ObjMeshBuilder(name, length / 40);
+            int end = start + length;
+            int pos = start, lineNo = 0;
+            while (pos < end)
+            {
+                lineNo++;
+                // One pass to the line's end: control bytes and lone CRs go to the text path;
+                // `unusual` marks a byte that only a comment may hold (not ASCII, or '#').
+                int stop = pos, next;
+                bool unusual = false;
+                while (true)
+                {
+                    if (stop == end) { next = end; break; }
+                    byte c = bytes[stop];
+                    if (c >= 0x20)
+                    {
+                        if (c >= 0x80 || c == (byte)'#') unusual = true;
+                        stop++;
+                        continue;
+                    }
+                    if (c == Lf) { next = stop + 1; break; }
+                    if (c == Cr)
+                    {
+                        if (stop + 1 < end && bytes[stop + 1] == Lf) { next = stop + 2; break; }
+                        return null; // a lone CR (classic Mac OS line ends)
+                    }
+                    if (c != Tab && c != FormFeed) return null; // binary data
+                    stop++;
+                }
+                if (stop > pos && bytes[stop - 1] == (byte)'\\') return null; // continuation
+                if (!ParseLine(bytes, pos, stop, unusual, lineNo, b, positionLines)) return null;
+                pos = next;
+            }
+            if (b.PositionCount == 0) return null;
+            var mesh = b.Build(null);
+            if (mesh.FaceCount == 0) return null;
+            int positions = mesh.Positions.Length, texCoords = mesh.TexCoords.Length / 2, normals = mesh.Normals.Length;
+            // Forward references the text path checks at the end: any past the end is its error to report.
+            var cp = mesh.CornerPosition;
+            var ct = mesh.CornerTexCoord;
+            var cn = mesh.CornerNormal;
+            for (int c = 0; c < cp.Length; c++)
+                if (cp[c] >= positions || ct[c] >= texCoords || cn[c] >= normals) return null;
+            return mesh;
+        }
+
+        static bool IsBlank(byte c) => c == Space || c == Tab || c == FormFeed;
+
+        /// <summary>False where the text path must read the file.</summary>
+        static bool ParseLine(byte[] s, int i, int stop, bool unusual, int lineNo, ObjMeshBuilder b, List<int> positionLines)
+        {
+            while (i < stop && IsBlank(s[i])) i++;
+            if (i == stop || s[i] == (byte)'#') return true; // blank, or a comment in any bytes
+            // A statement: plain ASCII and no '#' (a trailing comment), else the text path reads it.
+            if (unusual) return false;
+            int k0 = i;
+            while (i < stop && !IsBlank(s[i])) i++;
+            int keyLength = i - k0;
+            byte k1 = s[k0], k2 = keyLength > 1 ? s[k0 + 1] : (byte)0;
+            if (keyLength == 1 && k1 == (byte)'v')
+            {
+                if (!Number(s, ref i, stop, out double x) || !Number(s, ref i, stop, out double y) || !Number(s, ref i, stop, out double z))
+                    return false;
+                positionLines.Add(lineNo);
+                b.AddPosition(new Vec3(x, y, z));
+            }
+            else if (keyLength == 1 && k1 == (byte)'f') return Face(s, i, stop, lineNo, b);
+            else if (keyLength == 2 && k1 == (byte)'v' && k2 == (byte)'t')
+            {
+                if (!Number(s, ref i, stop, out double u)) return false;
+                int j = i;
+                while (j < stop && IsBlank(s[j])) j++;
+                double v = 0;
+                if (j < stop && !Number(s, ref i, stop, out v)) return false;
+                b.AddTexCoord(u, v);
+            }
+            else if (keyLength == 2 && k1 == (byte)'v' && k2 == (byte)'n')
+            {
+                if (!Number(s, ref i, stop, out double x) || !Number(s, ref i, stop, out double y) || !Number(s, ref i, stop, out double z))
+                    return false;
+                b.AddNormal(new Vec3(x, y, z));
+            }
+            else if (keyLength == 6 && Matches(s, k0, "usemtl")) b.UseMaterial(Trimmed(s, i, stop));
+            else if (keyLength == 1 && (k1 == (byte)'g' || k1 == (byte)'o')) b.UseGroup(Trimmed(s, i, stop));
+            // Every other statement (mtllib, s, l, ...) is kept only in the layout, which is not read here.
+            return true;
+        }
+
+        static bool Matches(byte[] s, int at, string keyword)
+        {
+            for (int k = 0; k < keyword.Length; k++) if (s[at + k] != keyword[k]) return false;
+            return true;
+        }
+
+        static string Trimmed(byte[] s, int i, int stop)
+        {
+            while (i < stop && IsBlank(s[i])) i++;
+            while (stop > i && IsBlank(s[stop - 1])) stop--;
+            var chars = new char[stop - i];
+            for (int k = 0; k < chars.Length; k++) chars[k] = (char)s[i + k];
+            return new string(chars);
+        }
+
+        static bool Face(byte[] s, int i, int stop, int lineNo, ObjMeshBuilder b)
+        {
+            int corners = 0;
+            bool hasT = false, hasN = false;
+            while (true)
+            {
+                while (i < stop && IsBlank(s[i])) i++;
+                if (i == stop) break;
+                if (!Index(s, ref i, stop, b.PositionCount, out int v)) return false;
+                int t = -1, n = -1;
+                if (i < stop && s[i] == (byte)'/')
+                {
+                    i++;
+                    if (i < stop && s[i] != (byte)'/' && !IsBlank(s[i]) && !Index(s, ref i, stop, b.TexCoordCount, out t)) return false;
+                    if (i < stop && s[i] == (byte)'/')
+                    {
+                        i++;
+                        if (i < stop && !IsBlank(s[i]) && !Index(s, ref i, stop, b.NormalCount, out n)) return false;
+                    }
+                }
+                if (i < stop && !IsBlank(s[i])) return false; // "1/2/3/4", "1x": the text path's error
+                if (corners == 0) { hasT = t >= 0; hasN = n >= 0; }
+                else if (hasT != (t >= 0) || hasN != (n >= 0)) return false;
+                b.AddCorner(v, t, n);
+                corners++;
+            }
+            if (corners < 3) return false;
+            b.EndFace(lineNo);
+            return true;
+        }
+
+        /// <summary>An OBJ index as int.TryParse(AllowLeadingSign) reads it, resolved to 0-based;
+        /// false for 0, overflow, a relative index before the first element, or no digits.</summary>
+        static bool Index(byte[] s, ref int i, int stop, int countSoFar, out int index)
+        {
+            index = 0;
+            bool negative = false;
+            if (i < stop && (s[i] == (byte)'-' || s[i] == (byte)'+')) { negative = s[i] == (byte)'-'; i++; }
+            long value = 0;
+            int digits = 0;
+            for (; i < stop && (uint)(s[i] - '0') <= 9; i++, digits++)
+            {
+                value = value * 10 + (s[i] - '0');
+                if (value > int.MaxValue) return false;
+            }
+            if (digits == 0 || value == 0) return false;
+            if (negative)
+            {
+                long r = countSoFar - value;
+                if (r < 0) return false;
+                index = (int)r;
+            }
+            else index = (int)(value - 1); // past the end is checked once all elements are read
+            return true;
+        }
+
+        /// <summary>The next blank-separated token as a finite number, parsed as the text path
+        /// parses it (<see cref="ObjReader.TryParseFast"/>, else double.TryParse, invariant).</summary>
+        static bool Number(byte[] s, ref int i, int stop, out double value)
+        {
+            value = 0;
+            while (i < stop && IsBlank(s[i])) i++;
+            int a = i;
+            while (i < stop && !IsBlank(s[i])) i++;
+            int n = i - a;
+            if (n == 0) return false;
+            if (!TryParseFast(s, a, i, out value))
+            {
+                if (n > 256) return false;
+                Span<char> chars = stackalloc char[n];
+                for (int k = 0; k < n; k++) chars[k] = (char)s[a + k];
+                if (!double.TryParse(chars, NumberStyles.Float, CultureInfo.InvariantCulture, out value)) return false;
+            }
+            return !double.IsNaN(value) && !double.IsInfinity(value);
+        }
+
+        /// <summary><see cref="ObjReader.TryParseFast"/> on ASCII bytes [a, stop): the same
+        /// Clinger fast path, the same answers.</summary>
+        static bool TryParseFast(byte[] s, int i, int n, out double value)
+        {
+            value = 0;
+            bool negative = false;
+            if (i < n && (s[i] == (byte)'-' || s[i] == (byte)'+')) { negative = s[i] == (byte)'-'; i++; }
+            ulong mantissa = 0;
+            int significant = 0, exponent = 0, digits = 0;
+            for (; i < n && (uint)(s[i] - '0') <= 9; i++, digits++)
+            {
+                if (mantissa == 0 && s[i] == (byte)'0') continue;
+                if (++significant > 15) return false;
+                mantissa = mantissa * 10 + (ulong)(s[i] - '0');
+            }
+            if (i < n && s[i] == (byte)'.')
+            {
+                for (i++; i < n && (uint)(s[i] - '0') <= 9; i++, digits++)
+                {
+                    exponent--;
+                    if (mantissa == 0 && s[i] == (byte)'0') continue;
+                    if (++significant > 15) return false;
+                    mantissa = mantissa * 10 + (ulong)(s[i] - '0');
+                }
+            }
+            if (digits == 0) return false;
+            if (i < n && (s[i] == (byte)'e' || s[i] == (byte)'E'))
+            {
+                i++;
+                bool negativeExponent = false;
+                if (i < n && (s[i] == (byte)'-' || s[i] == (byte)'+')) { negativeExponent = s[i] == (byte)'-'; i++; }
+                int e = 0, expDigits = 0;
+                for (; i < n && (uint)(s[i] - '0') <= 9; i++, expDigits++)
+                {
+                    if (e > 10000) return false;
+                    e = e * 10 + (s[i] - '0');
+                }
+                if (expDigits == 0) return false;
+                exponent += negativeExponent ? -e : e;
+            }
+            if (i != n) return false;
+            return ObjReader.FastValue(mantissa, exponent, negative, out value);
+        }
+    }
+}
