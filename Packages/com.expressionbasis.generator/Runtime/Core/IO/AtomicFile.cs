@@ -71,6 +71,13 @@ namespace ExpressionBasis.IO
                 write(writer);
         });
 
+        /// <summary>As <see cref="Write(string, Action{TextWriter})"/>, for content written as bytes
+        /// (<see cref="Meshes.ObjFileWriter"/>): <paramref name="write"/> gets the temporary's stream.</summary>
+        public static void WriteStream(string path, Action<Stream> write) => Commit(path, CancellationToken.None, stream =>
+        {
+            using (stream) write(stream);
+        });
+
         public static void WriteBytes(string path, byte[] bytes) => WriteBytes(path, bytes, CancellationToken.None);
 
         public static void WriteBytes(string path, byte[] bytes, CancellationToken cancel) => Commit(path, cancel, stream =>

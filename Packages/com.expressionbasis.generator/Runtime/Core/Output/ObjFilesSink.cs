@@ -30,9 +30,10 @@ namespace ExpressionBasis.Output
         {
             var target = r.Target;
             var shapes = r.Transfer.Shapes;
-            int threads = r.Request.Transfer.Threads;
-            Parallel.For(0, _files.Count, new ParallelOptions { MaxDegreeOfParallelism = threads > 0 ? threads : -1 }, i =>
-                AtomicFile.Write(_files[i], w => MeshToString.Write(w, target, shapes[i])));
+            // The template's text once for all files (ObjFileWriter: the same bytes as MeshToString's).
+            var writer = new ObjFileWriter(target);
+            Parallel.For(0, _files.Count, new ParallelOptions { MaxDegreeOfParallelism = GenerateJob.Threads(r.Request.Transfer.Threads) }, i =>
+                AtomicFile.WriteStream(_files[i], stream => writer.Write(stream, shapes[i])));
         }
     }
 }
