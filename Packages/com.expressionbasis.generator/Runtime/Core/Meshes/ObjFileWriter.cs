@@ -69,7 +69,7 @@ namespace ExpressionBasis.Meshes
 
             var p = template.Positions;
             _neutralStart = new int[p.Length + 1];
-            var lines = new byte[64];
+            var lines = new byte[128];
             var all = new MemoryStream(p.Length * 40);
             for (int i = 0; i < p.Length; i++)
             {

@@ -11,7 +11,7 @@ namespace ExpressionBasis.Output
 {
     /// <summary>The JSON report of the run (<see cref="TransferReport"/>), written last so that its
     /// timings include writing the other outputs.</summary>
-    public sealed class ReportSink : IRunRecordSink
+    public sealed class ReportSink : IRunRecordSink, IMeasuredSink
     {
         readonly string _path;
         public ReportSink(string path) { _path = path; }

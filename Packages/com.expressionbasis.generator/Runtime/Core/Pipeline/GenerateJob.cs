@@ -284,7 +284,9 @@ namespace ExpressionBasis.Pipeline
             Log.WriteLine($"solving {r.SourceShapes.Length} expressions on {r.TargetPositions.Length} vertices, {r.TargetTriangles.Length / 3} triangles");
             int lastQuarter = 0;
             var gate = new object();
-            r.Transfer = DeformationTransfer.Run(input, q.Transfer, (phase, f) =>
+            // The report's figures only when a sink reads them (a tenth of the job otherwise thrown away).
+            var options = q.Transfer.WithMeasure(q.Sinks.Any(s => s is IMeasuredSink));
+            r.Transfer = DeformationTransfer.Run(input, options, (phase, f) =>
             {
                 Report(phase, f);
                 lock (gate)

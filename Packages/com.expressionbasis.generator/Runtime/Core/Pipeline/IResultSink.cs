@@ -17,4 +17,8 @@ namespace ExpressionBasis.Pipeline
         /// <summary>Writes the result; each file whole (temporary file, then rename).</summary>
         void Write(GenerateResult result);
     }
+
+    /// <summary>A sink that reads <see cref="Solve.TransferResult.Statistics"/> (the JSON report):
+    /// the job measures the outputs only when one of these is among the sinks.</summary>
+    public interface IMeasuredSink : IResultSink { }
 }

@@ -146,7 +146,6 @@ namespace ExpressionBasis.Solve
 
             // Assemble the outputs and measure them.
             result.Shapes = new Vec3[shapeCount][];
-            result.Statistics = new ShapeStatistics[shapeCount];
             Parallel.For(0, shapeCount, parallel, e =>
             {
                 var x = fixedPositions[e];
@@ -183,11 +182,15 @@ namespace ExpressionBasis.Solve
             // Pieces without a counterpart follow the surface nearest to them, as it finally moves.
             if (follow != null) Parallel.For(0, shapeCount, parallel, e => follow.Apply(target, result.Shapes[e]));
 
-            Parallel.For(0, shapeCount, parallel, e =>
+            if (options.Measure)
             {
-                result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
-            });
-            Phase("measure");
+                result.Statistics = new ShapeStatistics[shapeCount];
+                Parallel.For(0, shapeCount, parallel, e =>
+                {
+                    result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
+                });
+                Phase("measure");
+            }
             // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
             if (closure != null)
             {

@@ -41,5 +41,20 @@ namespace ExpressionBasis.Solve
 
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
+
+        /// <summary>Compute <see cref="TransferResult.Statistics"/> (the report's displacements and
+        /// gradient residuals, about a tenth of the ICT job). The job turns it off unless a sink
+        /// reads them (<see cref="Pipeline.IMeasuredSink"/>); off, Statistics is null.</summary>
+        public bool Measure { get; set; } = true;
+
+        /// <summary>These options with <see cref="Measure"/> set to <paramref name="measure"/>
+        /// (the caller's are left as they are).</summary>
+        public TransferOptions WithMeasure(bool measure)
+        {
+            if (Measure == measure) return this;
+            var copy = (TransferOptions)MemberwiseClone();
+            copy.Measure = measure;
+            return copy;
+        }
     }
 }

@@ -71,6 +71,10 @@ namespace ExpressionBasis.Tests.Meshes
             // A mesh built in code (no layout): the canonical form.
             var built = Procedural.SourceNeutral();
             AssertSameBytes(built, Procedural.SourceShapes()[0]);
+            // Its file read back: a template whose own lines have 17-digit numbers, as outputs do.
+            var written = ObjMesh.Parse(MeshToString.Write(built, Procedural.Map(built.Positions, p => p * -1.0000000000000002e-7)), "written.obj");
+            AssertSameBytes(written, written.Positions);
+            AssertSameBytes(written, Procedural.SourceShapes()[1]);
         }
 
         [Test]
