@@ -63,6 +63,28 @@ namespace ExpressionBasis.Gradients
         public Mat3 Gradient(int j, Vec3[] shape) => SourceGradient.Frame(shape, Triangles, j) * InverseNeutralFrame[j];
 
         /// <summary>
+        /// R S_j Rᵀ for every source triangle j of <paramref name="shape"/> into <paramref name="into"/>
+        /// (one per triangle, reused across shapes): the source gradients turned into the target's
+        /// frame by the alignment's rotation R, as SimilarityTransform.ApplyToGradient(Gradient(j,
+        /// shape)) gives them, operation for operation (so the same bits), in one loop with no
+        /// delegate or interface call per triangle. Triangles degenerate in the neutral get R 0 Rᵀ.
+        /// </summary>
+        public void AlignedGradients(Vec3[] shape, Mat3 rotation, Mat3[] into)
+        {
+            var triangles = Triangles;
+            var inverse = InverseNeutralFrame;
+            var transpose = rotation.Transpose();
+            int m = inverse.Length;
+            if (into.Length < m) throw new System.ArgumentException($"room for {into.Length} gradients, {m} needed", nameof(into));
+            for (int j = 0; j < m; j++)
+            {
+                int t = 3 * j;
+                var s = SourceGradient.Frame(shape[triangles[t]], shape[triangles[t + 1]], shape[triangles[t + 2]]) * inverse[j];
+                into[j] = rotation * s * transpose;
+            }
+        }
+
+        /// <summary>
         /// Equation (1) as a linear operator on the triangle's three vertices and its fourth:
         /// S_j = Ṽ V⁻¹ = Σₖ x̃ₖ cₖᵀ with c₂, c₃, c₄ the rows of V⁻¹ and c₁ = −(c₂ + c₃ + c₄), so
         /// column d of S_j is Σₖ cₖ[d] x̃ₖ. The correspondence solve takes the fourth vertex as an

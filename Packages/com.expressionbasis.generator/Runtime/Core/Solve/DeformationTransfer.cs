@@ -111,7 +111,10 @@ namespace ExpressionBasis.Solve
             var columns = new double[3 * shapeCount][];
             int done = 0;
             var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.Threads > 0 ? options.Threads : -1 };
-            Parallel.For(0, shapeCount, parallel, e =>
+            int sourceTriangles = frames.InverseNeutralFrame.Length;
+            // Each worker's gradients buffer, reused for its shapes: a loop bounded by the cores holds
+            // that many, whatever the number of shapes.
+            Parallel.For(0, shapeCount, parallel, () => new Mat3[sourceTriangles], (e, loop, gradients) =>
             {
                 var shape = shapes[e];
                 var x = FixedPositions(target, source, shape, fixedVertices, localDeformation, vertices, align);
@@ -119,12 +122,14 @@ namespace ExpressionBasis.Solve
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
-                normal.AccumulateRightHandSide(op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
+                frames.AlignedGradients(shape, align.Rotation, gradients);
+                normal.AccumulateRightHandSide(op, map, weight, s => gradients[s], x, rx, ry, rz);
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;
                 progress?.Invoke("source gradients", Interlocked.Increment(ref done) / (double)shapeCount);
-            });
+                return gradients;
+            }, gradients => { });
             Phase("source gradients");
 
             progress?.Invoke("solve", 0);
@@ -185,10 +190,16 @@ namespace ExpressionBasis.Solve
             if (options.Measure)
             {
                 result.Statistics = new ShapeStatistics[shapeCount];
-                Parallel.For(0, shapeCount, parallel, e =>
+                // P_t = W W⁺ of each used target triangle, the same for every shape.
+                var projection = new Mat3[op.Valid.Length];
+                for (int p = 0; p < map.Count; p++)
+                    if (weight[p] > 0) projection[map.Target[p]] = op.Apply(map.Target[p], target);
+                Parallel.For(0, shapeCount, parallel, () => new Mat3[sourceTriangles], (e, loop, gradients) =>
                 {
-                    result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
-                });
+                    frames.AlignedGradients(shapes[e], align.Rotation, gradients);
+                    result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, gradients, projection);
+                    return gradients;
+                }, gradients => { });
                 Phase("measure");
             }
             // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
@@ -319,7 +330,7 @@ namespace ExpressionBasis.Solve
         }
 
         static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, double[] weight,
-                                       Func<int, Mat3> sourceGradient)
+                                       Mat3[] sourceGradient, Mat3[] targetProjection)
         {
             double max = 0, sum = 0;
             for (int v = 0; v < x.Length; v++)
@@ -334,8 +345,8 @@ namespace ExpressionBasis.Solve
                 double w = weight[p];
                 if (!(w > 0)) continue;
                 int t = map.Target[p];
-                var projection = op.Apply(t, target); // P_t = W W⁺: the target plane's projection
-                var wanted = sourceGradient(map.Source[p]) * projection;
+                var projection = targetProjection[t]; // P_t = W W⁺: the target plane's projection
+                var wanted = sourceGradient[map.Source[p]] * projection;
                 residual += w * (op.Apply(t, x) - wanted).FrobeniusSquared;
                 change += w * (wanted - projection).FrobeniusSquared;
             }
