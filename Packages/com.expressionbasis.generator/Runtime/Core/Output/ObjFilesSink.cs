@@ -32,7 +32,7 @@ namespace ExpressionBasis.Output
             var shapes = r.Transfer.Shapes;
             // The template's text once for all files (ObjFileWriter: the same bytes as MeshToString's).
             var writer = new ObjFileWriter(target);
-            Parallel.For(0, _files.Count, new ParallelOptions { MaxDegreeOfParallelism = GenerateJob.Threads(r.Request.Transfer.Threads) }, i =>
+            Parallel.For(0, _files.Count, new ParallelOptions { MaxDegreeOfParallelism = r.Request.Transfer.DegreeOfParallelism }, i =>
                 AtomicFile.WriteStream(_files[i], stream => writer.Write(stream, shapes[i])));
         }
     }

@@ -111,7 +111,7 @@ namespace ExpressionBasis.Pipeline
             // One loop over every file, bounded (--threads, else the cores), so that at most that
             // many files are in memory as bytes at once; they share the buffers. The target, read
             // with its layout by the slower text path, goes first.
-            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = Threads(q.Transfer.Threads) };
+            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = q.Transfer.DegreeOfParallelism };
             var buffers = new ReadBuffers();
             int first = q.TargetObjFile != null ? 0 : 1;
             try
@@ -149,10 +149,6 @@ namespace ExpressionBasis.Pipeline
                 r.TargetTriangles = q.TargetMesh.Triangles;
             }
         }
-
-        /// <summary>A parallel loop's bound: --threads where given, else the cores (never the
-        /// pool's size, which grows under load).</summary>
-        public static int Threads(int requested) => requested > 0 ? requested : Environment.ProcessorCount;
 
         // ---- correspondence -------------------------------------------------------------------
 

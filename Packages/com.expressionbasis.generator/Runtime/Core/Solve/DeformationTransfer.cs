@@ -110,7 +110,7 @@ namespace ExpressionBasis.Solve
             var fixedPositions = new Vec3[shapeCount][];
             var columns = new double[3 * shapeCount][];
             int done = 0;
-            var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.Threads > 0 ? options.Threads : -1 };
+            var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.DegreeOfParallelism };
             int sourceTriangles = frames.InverseNeutralFrame.Length;
             // Each worker's gradients buffer, reused for its shapes: a loop bounded by the cores holds
             // that many, whatever the number of shapes.

@@ -42,6 +42,11 @@ namespace ExpressionBasis.Solve
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
 
+        /// <summary>Every parallel loop's bound: <see cref="Threads"/> where given, else the cores;
+        /// never unbounded, which on a loaded machine lets the thread pool's growing thread count
+        /// run (and hold buffers for) more shapes at once.</summary>
+        public int DegreeOfParallelism => Threads > 0 ? Threads : System.Environment.ProcessorCount;
+
         /// <summary>Compute <see cref="TransferResult.Statistics"/> (the report's displacements and
         /// gradient residuals, about a tenth of the ICT job). The job turns it off unless a sink
         /// reads them (<see cref="Pipeline.IMeasuredSink"/>); off, Statistics is null.</summary>
