@@ -101,6 +101,7 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
             GC.Collect();
             GC.WaitForPendingFinalizers();
             var request = GenerateCommand.Request(options);
+            request.Transfer.AllocatedBytes = () => GC.GetTotalAllocatedBytes(true); // bytes per phase, all threads
             var wall = Stopwatch.StartNew();
             var job = new GenerateJob().Run(request);
             wall.Stop();
@@ -110,8 +111,21 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
             output.WriteLine($"mesh: {job.Target.VertexCount} vertices, {job.Target.TriangleCount} triangles, {r.ComponentCount} pieces; {job.ShapeNames.Count} expressions ({3 * job.ShapeNames.Count} right-hand sides)");
             output.WriteLine($"fixed: {r.PinnedCount} pinned, {r.AnchorCount} anchors, {r.IsolatedCount} isolated; {r.FreeVertexCount} unknowns; factor nnz {r.FactorNonZeros}");
             output.WriteLine($"cores: {Environment.ProcessorCount}");
-            output.WriteLine("phase                 seconds");
-            foreach (var kv in job.Timings) output.WriteLine($"  {kv.Key,-20}{kv.Value,8:F3}");
+            var allocations = job.Allocations.ToDictionary(kv => kv.Key, kv => kv.Value);
+            output.WriteLine("phase                 seconds  allocated MB");
+            foreach (var kv in job.Timings)
+                output.WriteLine($"  {kv.Key,-20}{kv.Value,8:F3}" + (allocations.TryGetValue(kv.Key, out long bytes) ? $"{bytes / 1e6,14:F1}" : ""));
+            // What the source gradients phase must allocate: its outputs, per shape 3 right-hand sides
+            // and the fixed vertices' positions; anything beyond is the workers' buffers (one per
+            // worker, not per shape or triangle) and constant-size objects.
+            if (allocations.TryGetValue("source gradients", out long gradientBytes))
+            {
+                long outputs = (long)job.ShapeNames.Count * (3L * (8L * r.FreeVertexCount + 24) + 24L * job.TargetPositions.Length + 24);
+                output.WriteLine($"source gradients: {gradientBytes / 1e6:F1} MB allocated, {outputs / 1e6:F1} MB of it the outputs " +
+                                 $"({job.ShapeNames.Count} shapes × (3 right-hand sides of {r.FreeVertexCount} + {job.TargetPositions.Length} positions)), " +
+                                 $"{(gradientBytes - outputs) / 1e6:F1} MB else (per worker: {request.Transfer.DegreeOfParallelism} × {job.SourceNeutral.TriangleCount} gradients = " +
+                                 $"{request.Transfer.DegreeOfParallelism * job.SourceNeutral.TriangleCount * 72L / 1e6:F1} MB)");
+            }
             double linear = Get("gradient operator") + Get("factorization") + Get("source gradients") + Get("solve");
             output.WriteLine($"operator + factorization + right-hand sides + solve: {linear:F3} s");
             output.WriteLine($"whole generate (read, solve, write): {wall.Elapsed.TotalSeconds:F3} s");

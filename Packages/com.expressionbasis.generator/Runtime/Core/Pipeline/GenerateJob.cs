@@ -32,6 +32,7 @@ namespace ExpressionBasis.Pipeline
             var total = Stopwatch.StartNew();
             var clock = Stopwatch.StartNew();
             var r = new GenerateResult { Request = q };
+            _allocated = q.Transfer.AllocatedBytes?.Invoke() ?? 0;
             CheckRequest(q);
             GuardOutputs(q);
 
@@ -44,6 +45,7 @@ namespace ExpressionBasis.Pipeline
 
             Transfer(q, r);
             clock.Restart();
+            _allocated = q.Transfer.AllocatedBytes?.Invoke() ?? 0;
             Cancel.ThrowIfCancellationRequested();
 
             // Past this point the run is not cancelled by the token: each output is written whole.
@@ -295,6 +297,7 @@ namespace ExpressionBasis.Pipeline
                 }
             }, Cancel);
             r.Timings.AddRange(r.Transfer.Timings);
+            r.Allocations.AddRange(r.Transfer.Allocations);
             r.Warnings.AddRange(r.Transfer.Warnings);
             var a = r.Transfer.Alignment;
             var (degrees, axis) = a.AxisAngle();
@@ -317,9 +320,18 @@ namespace ExpressionBasis.Pipeline
             r.WrittenFiles.AddRange(sink.Files);
         }
 
+        long _allocated; // the allocation count at the last phase's end, where the request counts them
+
         void Mark(GenerateResult r, string phase, Stopwatch clock, bool cancellable = true)
         {
             r.Timings.Add(new KeyValuePair<string, double>(phase, clock.Elapsed.TotalSeconds));
+            var counter = r.Request.Transfer.AllocatedBytes;
+            if (counter != null)
+            {
+                long now = counter();
+                r.Allocations.Add(new KeyValuePair<string, long>(phase, now - _allocated));
+                _allocated = now;
+            }
             clock.Restart();
             if (cancellable) Cancel.ThrowIfCancellationRequested();
         }

@@ -57,6 +57,9 @@ namespace ExpressionBasis.Pipeline
 
         /// <summary>Wall-clock seconds of each phase, in the order they ran.</summary>
         public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
+        /// <summary>Bytes allocated in each phase (the keys of <see cref="Timings"/>), where the
+        /// request's TransferOptions.AllocatedBytes gives a counter (`bench`); else empty.</summary>
+        public List<KeyValuePair<string, long>> Allocations { get; } = new List<KeyValuePair<string, long>>();
         /// <summary>What the user should know about the result (also written to the log).</summary>
         public List<string> Warnings { get; } = new List<string>();
         /// <summary>Every file the sinks wrote.</summary>

@@ -26,9 +26,17 @@ namespace ExpressionBasis.Solve
             options ??= new TransferOptions();
             var result = new TransferResult();
             var clock = Stopwatch.StartNew();
+            var allocated = options.AllocatedBytes;
+            long allocatedBefore = allocated?.Invoke() ?? 0;
             void Phase(string name)
             {
                 result.Timings.Add(new KeyValuePair<string, double>(name, clock.Elapsed.TotalSeconds));
+                if (allocated != null)
+                {
+                    long now = allocated();
+                    result.Allocations.Add(new KeyValuePair<string, long>(name, now - allocatedBefore));
+                    allocatedBefore = now;
+                }
                 clock.Restart();
                 cancel.ThrowIfCancellationRequested();
             }

@@ -42,6 +42,11 @@ namespace ExpressionBasis.Solve
         /// <summary>Cores to use (0: all).</summary>
         public int Threads { get; set; }
 
+        /// <summary>A count of the bytes allocated so far, all threads (`bench` gives
+        /// GC.GetTotalAllocatedBytes, which netstandard2.1 lacks); when set, each phase's allocations
+        /// are recorded beside its time (TransferResult.Allocations, GenerateResult.Allocations).</summary>
+        public System.Func<long> AllocatedBytes { get; set; }
+
         /// <summary>Every parallel loop's bound: <see cref="Threads"/> where given, else the cores;
         /// never unbounded, which on a loaded machine lets the thread pool's growing thread count
         /// run (and hold buffers for) more shapes at once.</summary>

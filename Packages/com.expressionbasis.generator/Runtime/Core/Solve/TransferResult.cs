@@ -45,5 +45,7 @@ namespace ExpressionBasis.Solve
         public List<string> Warnings { get; } = new List<string>();
         /// <summary>Seconds per phase, in the order they ran.</summary>
         public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
+        /// <summary>Bytes allocated in each phase, where <see cref="TransferOptions.AllocatedBytes"/> is set.</summary>
+        public List<KeyValuePair<string, long>> Allocations { get; } = new List<KeyValuePair<string, long>>();
     }
 }
