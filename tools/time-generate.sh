@@ -4,7 +4,9 @@
 # Not `dotnet run` (whose build check and host start would be counted): the program that
 # `dotnet publish` or `dotnet build` left, run RUNS times, one line per run, then the load.
 #   usage: tools/time-generate.sh [ICT_DIR] [RUNS] [PROGRAM] [-- extra generate arguments]
-#   PROGRAM: the built expression-basis (default: the Release publish folder, else the build's dll)
+#   PROGRAM: the built expression-basis (default: the ReadyToRun publish, else the Release build):
+#     dotnet publish dotnet/ExpressionBasis.Cli -c Release -r linux-x64 -p:PublishReadyToRun=true
+#     (the SDK restores the crossgen2 pack from NuGet for it) or dotnet build -c Release
 #   KEEP=DIR keeps the last run's outputs in DIR (to byte-compare two builds' outputs).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,8 +16,7 @@ program="${3:-}"
 shift $(( $# < 3 ? $# : 3 )) || true
 [ "${1:-}" = "--" ] && shift
 if [ -z "$program" ]; then
-  for p in "$here/dotnet/ExpressionBasis.Cli/bin/Release/net10.0/publish/expression-basis" \
-           "$here/dotnet/ExpressionBasis.Cli/bin/Release/net10.0/linux-x64/publish/expression-basis" \
+  for p in "$here/dotnet/ExpressionBasis.Cli/bin/Release/net10.0/linux-x64/publish/expression-basis" \
            "$here/dotnet/ExpressionBasis.Cli/bin/Release/net10.0/expression-basis"; do
     if [ -x "$p" ]; then program="$p"; break; fi
   done
@@ -31,12 +32,13 @@ out="$(mktemp -d /tmp/time-generate.XXXXXX)"
 trap 'rm -rf "$out"' EXIT
 echo "program: $program"
 echo "job: ${#shapes[@]} expressions of generic_neutral_mesh onto identity003.obj"
+# Process wall, and the CPU time it took (user + sys: less sensitive than the wall to other work on the machine).
+TIMEFORMAT='%R %U %S'
 for ((i = 1; i <= runs; i++)); do
   rm -rf "$out/out"
-  start=$(date +%s.%N)
-  "$program" generate --quiet --source-neutral "$ict/generic_neutral_mesh.obj" --target-neutral "$ict/identity003.obj" \
-    --source-shapes "${shapes[@]}" --out "$out/out" "$@"
-  end=$(date +%s.%N)
-  printf 'run %d: process wall %.3f s (load %s)\n' "$i" "$(echo "$end - $start" | bc)" "$(cut -d' ' -f1-3 /proc/loadavg)"
+  t=$( { time "$program" generate --quiet --source-neutral "$ict/generic_neutral_mesh.obj" --target-neutral "$ict/identity003.obj" \
+    --source-shapes "${shapes[@]}" --out "$out/out" "$@" > "$out/log" 2>&1 || { cat "$out/log" >&2; exit 1; }; } 2>&1 )
+  read -r wall user sys <<< "$t"
+  printf 'run %d: process wall %.3f s, CPU %.3f s (user %.3f, sys %.3f); load %s\n' "$i" "$wall" "$(echo "$user + $sys" | bc)" "$user" "$sys" "$(cut -d' ' -f1-3 /proc/loadavg)"
 done
 if [ -n "${KEEP:-}" ]; then rm -rf "$KEEP"; cp -r "$out/out" "$KEEP"; echo "outputs kept in $KEEP"; fi
