@@ -24,11 +24,18 @@ namespace ExpressionBasis.Meshes
         /// <summary>The mesh in <paramref name="bytes"/>[start, start + length), or null where the
         /// text path must read it. <paramref name="positionLines"/> receives each `v` line's number
         /// (cleared first).</summary>
-        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, List<int> positionLines)
+        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, List<int> positionLines) =>
+            TryParse(bytes, start, length, name, positionLines, null, false);
+
+        /// <param name="builder">A builder to reuse (cleared first), or null for a new one.</param>
+        /// <param name="positionsOnly">Build only <see cref="ObjMeshBuilder.BuildPositionsAndFaces"/>.</param>
+        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, List<int> positionLines,
+                                       ObjMeshBuilder builder, bool positionsOnly)
         {
             positionLines.Clear();
             // About 40 bytes a statement in exported OBJ files: enough room that the lists rarely grow.
-            var b = new ObjMeshBuilder(name, length / 40);
+            var b = builder ?? new ObjMeshBuilder(name, length / 40);
+            b.Clear(name);
             int end = start + length;
             int pos = start, lineNo = 0;
             while (pos < end)
@@ -61,17 +68,9 @@ namespace ExpressionBasis.Meshes
                 if (!ParseLine(bytes, pos, stop, unusual, lineNo, b, positionLines)) return null;
                 pos = next;
             }
-            if (b.PositionCount == 0) return null;
-            var mesh = b.Build(null);
-            if (mesh.FaceCount == 0) return null;
-            int positions = mesh.Positions.Length, texCoords = mesh.TexCoords.Length / 2, normals = mesh.Normals.Length;
-            // Forward references the text path checks at the end: any past the end is its error to report.
-            var cp = mesh.CornerPosition;
-            var ct = mesh.CornerTexCoord;
-            var cn = mesh.CornerNormal;
-            for (int c = 0; c < cp.Length; c++)
-                if (cp[c] >= positions || ct[c] >= texCoords || cn[c] >= normals) return null;
-            return mesh;
+            // No vertices, no faces, a forward reference past the end: the text path's errors.
+            if (b.PositionCount == 0 || b.FaceCount == 0 || !b.CornersInRange()) return null;
+            return positionsOnly ? b.BuildPositionsAndFaces() : b.Build(null);
         }
 
         static bool IsBlank(byte c) => c == Space || c == Tab || c == FormFeed;

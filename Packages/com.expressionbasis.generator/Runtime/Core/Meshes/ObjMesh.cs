@@ -68,6 +68,11 @@ namespace ExpressionBasis.Meshes
         /// also for a vertex whose coordinates the solve cannot carry (<see cref="CoordinateRange"/>).</summary>
         public static ObjMesh Read(string path, bool keepLayout = true) => ObjReader.ReadFile(path, keepLayout);
 
+        /// <summary>Only the vertex positions of an OBJ file, read and checked as <see cref="Read"/>
+        /// reads and checks the whole mesh (the same errors), without the arrays a source
+        /// expression does not need.</summary>
+        public static Geometry.Vec3[] ReadPositions(string path) => ObjReader.ReadPositions(path, null);
+
         /// <summary>Parses OBJ text; <paramref name="name"/> is used in messages. Any finite
         /// coordinate is accepted (text built in code round-trips every double); files, the input
         /// path, are read by <see cref="Read"/>, which also checks <see cref="CoordinateRange"/>.</summary>

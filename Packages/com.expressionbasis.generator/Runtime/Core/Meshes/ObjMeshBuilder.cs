@@ -8,7 +8,7 @@ namespace ExpressionBasis.Meshes
     /// triangles for the math.</summary>
     internal sealed class ObjMeshBuilder
     {
-        readonly string _name;
+        string _name;
         readonly List<Vec3> _positions = new List<Vec3>();
         readonly List<double> _texCoords = new List<double>();
         readonly List<Vec3> _normals = new List<Vec3>();
@@ -36,6 +36,41 @@ namespace ExpressionBasis.Meshes
             _cornerP.Capacity = _cornerT.Capacity = _cornerN.Capacity = 2 * n;
             _faceLine.Capacity = _faceMaterial.Capacity = _faceGroup.Capacity = n / 2;
         }
+
+        /// <summary>Empties the builder for another file, keeping its lists' room (a reader of many
+        /// files of one size then allocates them once).</summary>
+        public void Clear(string name)
+        {
+            _name = name;
+            _positions.Clear(); _texCoords.Clear(); _normals.Clear();
+            _faceStart.Clear(); _faceStart.Add(0);
+            _cornerP.Clear(); _cornerT.Clear(); _cornerN.Clear();
+            _faceLine.Clear(); _faceMaterial.Clear(); _faceGroup.Clear();
+            _materials.Clear(); _materialIndex.Clear(); _currentMaterial = -1;
+            _groups.Clear(); _groupIndex.Clear(); _currentGroup = -1;
+        }
+
+        public int FaceCount => _faceStart.Count - 1;
+
+        /// <summary>Whether every corner's indices lie within what the file defines (forward
+        /// references are checked once all of it is read).</summary>
+        public bool CornersInRange()
+        {
+            int positions = _positions.Count, texCoords = _texCoords.Count / 2, normals = _normals.Count;
+            for (int c = 0; c < _cornerP.Count; c++)
+                if (_cornerP[c] >= positions || _cornerT[c] >= texCoords || _cornerN[c] >= normals) return false;
+            return true;
+        }
+
+        /// <summary>Only what a source expression's read needs (its positions, and the faces'
+        /// corners for the coordinate check): a shape's other arrays would be thrown away.</summary>
+        public ObjMesh BuildPositionsAndFaces() => new ObjMesh
+        {
+            Name = _name,
+            Positions = _positions.ToArray(),
+            FaceStart = _faceStart.ToArray(),
+            CornerPosition = _cornerP.ToArray(),
+        };
 
         public int PositionCount => _positions.Count;
         public int TexCoordCount => _texCoords.Count / 2;

@@ -21,7 +21,13 @@ namespace ExpressionBasis.Meshes
     {
         /// <param name="buffers">Where the file's bytes go: a run reading many files passes one
         /// pool, holding at most one buffer per file read at once; null allocates one for this file.</param>
-        public static ObjMesh ReadFile(string path, bool keepLayout, ReadBuffers buffers = null)
+        public static ObjMesh ReadFile(string path, bool keepLayout, ReadBuffers buffers = null) => ReadFile(path, keepLayout, buffers, false);
+
+        /// <summary>A source expression's positions, checked as <see cref="ReadFile(string, bool, ReadBuffers)"/>
+        /// checks them (same errors), without building the arrays the job would throw away.</summary>
+        public static Vec3[] ReadPositions(string path, ReadBuffers buffers) => ReadFile(path, false, buffers, true).Positions;
+
+        static ObjMesh ReadFile(string path, bool keepLayout, ReadBuffers buffers, bool positionsOnly)
         {
             int length;
             byte[] bytes = null;
@@ -57,7 +63,13 @@ namespace ExpressionBasis.Meshes
                 var positionLines = new List<int>();
                 // Without the layout, nearly every file takes the byte path; whatever it cannot read
                 // exactly as the text path would (errors included) the text path reads.
-                var mesh = keepLayout ? null : ObjByteReader.TryParse(bytes, offset, length - offset, path, positionLines);
+                ObjMesh mesh = null;
+                if (!keepLayout)
+                {
+                    var builder = buffers?.RentBuilder(length / 40);
+                    try { mesh = ObjByteReader.TryParse(bytes, offset, length - offset, path, positionLines, builder, positionsOnly); }
+                    finally { if (builder != null) buffers.Return(builder); }
+                }
                 if (mesh == null)
                 {
                     positionLines.Clear(); // what the byte path found before it gave up

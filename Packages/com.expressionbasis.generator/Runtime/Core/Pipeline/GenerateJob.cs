@@ -123,7 +123,7 @@ namespace ExpressionBasis.Pipeline
                     if (k == 0) { target = ObjReader.ReadFile(q.TargetObjFile, keepLayout: true, buffers); return; }
                     if (k == 1) { source = ObjReader.ReadFile(q.SourceNeutralFile, keepLayout: false, buffers); return; }
                     int i = k - 2;
-                    shapes[i] = ObjReader.ReadFile(q.ShapeFiles[i], keepLayout: false, buffers).Positions;
+                    shapes[i] = ObjReader.ReadPositions(q.ShapeFiles[i], buffers);
                     int n = Interlocked.Increment(ref read);
                     if (n % 16 == 0) Log.WriteLine($"  read {n}/{q.ShapeFiles.Count} expressions");
                     Report("reading", (double)n / q.ShapeFiles.Count);

@@ -9,7 +9,7 @@ namespace ExpressionBasis.Tests.Meshes
     /// <summary>
     /// A file read without its layout takes the byte path (ObjByteReader), with its layout the text
     /// path: on every file, valid or not, both must give the same mesh or the same error (file,
-    /// line, wording). Seeded mutations of a valid file cover the statements, the index forms, the
+    /// line, wording), and ReadPositions (a source expression's read) the same positions or error. Seeded mutations of a valid file cover the statements, the index forms, the
     /// line ends and the bytes each path treats specially.
     /// </summary>
     public class ObjByteReaderTests
@@ -69,9 +69,14 @@ namespace ExpressionBasis.Tests.Meshes
             string byteError = null, textError = null;
             try { bytePath = ObjMesh.Read(path, keepLayout: false); } catch (ObjFormatException e) { byteError = e.Message; }
             try { textPath = ObjMesh.Read(path, keepLayout: true); } catch (ObjFormatException e) { textError = e.Message; }
+            Geometry.Vec3[] positionsOnly = null;
+            string positionsError = null;
+            try { positionsOnly = ObjMesh.ReadPositions(path); } catch (ObjFormatException e) { positionsError = e.Message; }
             var what = File.ReadAllText(path);
             Assert.That(byteError, Is.EqualTo(textError), what);
+            Assert.That(positionsError, Is.EqualTo(textError), what);
             if (textError != null) return false;
+            Assert.That(positionsOnly, Is.EqualTo(textPath.Positions), what);
             Assert.That(bytePath.Name, Is.EqualTo(textPath.Name));
             Assert.That(bytePath.Positions, Is.EqualTo(textPath.Positions), what);
             Assert.That(bytePath.TexCoords, Is.EqualTo(textPath.TexCoords), what);
