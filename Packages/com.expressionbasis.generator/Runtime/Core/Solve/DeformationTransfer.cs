@@ -119,11 +119,11 @@ namespace ExpressionBasis.Solve
             var columns = new double[3 * shapeCount][];
             int done = 0;
             var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.DegreeOfParallelism };
-            int sourceTriangles = frames.InverseNeutralFrame.Length;
-            // Each worker's gradients buffer, reused for its shapes: a loop bounded by the cores holds
-            // that many, whatever the number of shapes.
-            Parallel.For(0, shapeCount, parallel, () => new Mat3[sourceTriangles], (e, loop, gradients) =>
+            // Each running body's gradients buffer, reused for the next shape: as many as run at once.
+            var gradientBuffers = new WorkerBuffers<Mat3>(frames.InverseNeutralFrame.Length);
+            Parallel.For(0, shapeCount, parallel, e =>
             {
+                var gradients = gradientBuffers.Rent();
                 var shape = shapes[e];
                 var x = FixedPositions(target, source, shape, fixedVertices, localDeformation, vertices, align);
                 fixedPositions[e] = x;
@@ -135,9 +135,9 @@ namespace ExpressionBasis.Solve
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;
+                gradientBuffers.Return(gradients);
                 progress?.Invoke("source gradients", Interlocked.Increment(ref done) / (double)shapeCount);
-                return gradients;
-            }, gradients => { });
+            });
             Phase("source gradients");
 
             progress?.Invoke("solve", 0);
@@ -202,12 +202,13 @@ namespace ExpressionBasis.Solve
                 var projection = new Mat3[op.Valid.Length];
                 for (int p = 0; p < map.Count; p++)
                     if (weight[p] > 0) projection[map.Target[p]] = op.Apply(map.Target[p], target);
-                Parallel.For(0, shapeCount, parallel, () => new Mat3[sourceTriangles], (e, loop, gradients) =>
+                Parallel.For(0, shapeCount, parallel, e =>
                 {
+                    var gradients = gradientBuffers.Rent();
                     frames.AlignedGradients(shapes[e], align.Rotation, gradients);
                     result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, gradients, projection);
-                    return gradients;
-                }, gradients => { });
+                    gradientBuffers.Return(gradients);
+                });
                 Phase("measure");
             }
             // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
