@@ -32,6 +32,7 @@ namespace ExpressionBasis.Pipeline
             var total = Stopwatch.StartNew();
             var clock = Stopwatch.StartNew();
             var r = new GenerateResult { Request = q };
+            _allocated = q.Transfer.AllocatedBytes?.Invoke() ?? 0;
             CheckRequest(q);
             GuardOutputs(q);
 
@@ -44,6 +45,7 @@ namespace ExpressionBasis.Pipeline
 
             Transfer(q, r);
             clock.Restart();
+            _allocated = q.Transfer.AllocatedBytes?.Invoke() ?? 0;
             Cancel.ThrowIfCancellationRequested();
 
             // Past this point the run is not cancelled by the token: each output is written whole.
@@ -108,19 +110,24 @@ namespace ExpressionBasis.Pipeline
             var shapes = new Vec3[q.ShapeFiles.Count][];
             ObjMesh source = null, target = null;
             int read = 0;
-            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = q.Transfer.Threads > 0 ? q.Transfer.Threads : -1 };
+            // One loop over every file, bounded (--threads, else the cores), so that at most that
+            // many files are in memory as bytes at once; they share the buffers. The target, read
+            // with its layout by the slower text path, goes first.
+            var parallel = new ParallelOptions { CancellationToken = Cancel, MaxDegreeOfParallelism = q.Transfer.DegreeOfParallelism };
+            var buffers = new ReadBuffers();
+            int first = q.TargetObjFile != null ? 0 : 1;
             try
             {
-                System.Threading.Tasks.Parallel.Invoke(parallel,
-                    () => source = ObjMesh.Read(q.SourceNeutralFile, keepLayout: false),
-                    () => { if (q.TargetObjFile != null) target = ObjMesh.Read(q.TargetObjFile, keepLayout: true); },
-                    () => System.Threading.Tasks.Parallel.For(0, q.ShapeFiles.Count, parallel, i =>
-                    {
-                        shapes[i] = ObjMesh.Read(q.ShapeFiles[i], keepLayout: false).Positions;
-                        int n = Interlocked.Increment(ref read);
-                        if (n % 16 == 0) Log.WriteLine($"  read {n}/{q.ShapeFiles.Count} expressions");
-                        Report("reading", (double)n / q.ShapeFiles.Count);
-                    }));
+                System.Threading.Tasks.Parallel.For(first, q.ShapeFiles.Count + 2, parallel, k =>
+                {
+                    if (k == 0) { target = ObjReader.ReadFile(q.TargetObjFile, keepLayout: true, buffers); return; }
+                    if (k == 1) { source = ObjReader.ReadFile(q.SourceNeutralFile, keepLayout: false, buffers); return; }
+                    int i = k - 2;
+                    shapes[i] = ObjReader.ReadPositions(q.ShapeFiles[i], buffers);
+                    int n = Interlocked.Increment(ref read);
+                    if (n % 16 == 0) Log.WriteLine($"  read {n}/{q.ShapeFiles.Count} expressions");
+                    Report("reading", (double)n / q.ShapeFiles.Count);
+                });
             }
             catch (AggregateException e)
             {
@@ -275,7 +282,9 @@ namespace ExpressionBasis.Pipeline
             Log.WriteLine($"solving {r.SourceShapes.Length} expressions on {r.TargetPositions.Length} vertices, {r.TargetTriangles.Length / 3} triangles");
             int lastQuarter = 0;
             var gate = new object();
-            r.Transfer = DeformationTransfer.Run(input, q.Transfer, (phase, f) =>
+            // The report's figures only when a sink reads them (a tenth of the job otherwise thrown away).
+            var options = q.Transfer.WithMeasure(q.Sinks.Any(s => s is IMeasuredSink));
+            r.Transfer = DeformationTransfer.Run(input, options, (phase, f) =>
             {
                 Report(phase, f);
                 lock (gate)
@@ -288,6 +297,7 @@ namespace ExpressionBasis.Pipeline
                 }
             }, Cancel);
             r.Timings.AddRange(r.Transfer.Timings);
+            r.Allocations.AddRange(r.Transfer.Allocations);
             r.Warnings.AddRange(r.Transfer.Warnings);
             var a = r.Transfer.Alignment;
             var (degrees, axis) = a.AxisAngle();
@@ -310,9 +320,18 @@ namespace ExpressionBasis.Pipeline
             r.WrittenFiles.AddRange(sink.Files);
         }
 
+        long _allocated; // the allocation count at the last phase's end, where the request counts them
+
         void Mark(GenerateResult r, string phase, Stopwatch clock, bool cancellable = true)
         {
             r.Timings.Add(new KeyValuePair<string, double>(phase, clock.Elapsed.TotalSeconds));
+            var counter = r.Request.Transfer.AllocatedBytes;
+            if (counter != null)
+            {
+                long now = counter();
+                r.Allocations.Add(new KeyValuePair<string, long>(phase, now - _allocated));
+                _allocated = now;
+            }
             clock.Restart();
             if (cancellable) Cancel.ThrowIfCancellationRequested();
         }

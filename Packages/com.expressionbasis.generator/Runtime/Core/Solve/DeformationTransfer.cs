@@ -26,13 +26,23 @@ namespace ExpressionBasis.Solve
             options ??= new TransferOptions();
             var result = new TransferResult();
             var clock = Stopwatch.StartNew();
+            var allocated = options.AllocatedBytes;
+            long allocatedBefore = allocated?.Invoke() ?? 0;
             void Phase(string name)
             {
                 // A phase in several parts (the solve's two halves with closure between) adds up.
-                int known = result.Timings.FindIndex(kv => kv.Key == name);
                 double seconds = clock.Elapsed.TotalSeconds;
+                int known = result.Timings.FindIndex(kv => kv.Key == name);
                 if (known < 0) result.Timings.Add(new KeyValuePair<string, double>(name, seconds));
                 else result.Timings[known] = new KeyValuePair<string, double>(name, result.Timings[known].Value + seconds);
+                if (allocated != null)
+                {
+                    long now = allocated(), bytes = now - allocatedBefore;
+                    allocatedBefore = now;
+                    int seen = result.Allocations.FindIndex(kv => kv.Key == name);
+                    if (seen < 0) result.Allocations.Add(new KeyValuePair<string, long>(name, bytes));
+                    else result.Allocations[seen] = new KeyValuePair<string, long>(name, result.Allocations[seen].Value + bytes);
+                }
                 clock.Restart();
                 cancel.ThrowIfCancellationRequested();
             }
@@ -114,19 +124,24 @@ namespace ExpressionBasis.Solve
             var fixedPositions = new Vec3[shapeCount][];
             var columns = new double[3 * shapeCount][];
             int done = 0;
-            var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.Threads > 0 ? options.Threads : -1 };
+            var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.DegreeOfParallelism };
+            // Each running body's gradients buffer, reused for the next shape: as many as run at once.
+            var gradientBuffers = new WorkerBuffers<Mat3>(frames.InverseNeutralFrame.Length);
             Parallel.For(0, shapeCount, parallel, e =>
             {
+                var gradients = gradientBuffers.Rent();
                 var shape = shapes[e];
                 var x = FixedPositions(target, source, shape, fixedVertices, localDeformation, vertices, align);
                 fixedPositions[e] = x;
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
-                normal.AccumulateRightHandSide(op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shape)), x, rx, ry, rz);
+                frames.AlignedGradients(shape, align.Rotation, gradients);
+                normal.AccumulateRightHandSide(op, map, weight, s => gradients[s], x, rx, ry, rz);
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;
+                gradientBuffers.Return(gradients);
                 progress?.Invoke("source gradients", Interlocked.Increment(ref done) / (double)shapeCount);
             });
             Phase("source gradients");
@@ -161,7 +176,6 @@ namespace ExpressionBasis.Solve
 
             // Assemble the outputs and measure them.
             result.Shapes = new Vec3[shapeCount][];
-            result.Statistics = new ShapeStatistics[shapeCount];
             Parallel.For(0, shapeCount, parallel, e =>
             {
                 var x = fixedPositions[e];
@@ -198,18 +212,31 @@ namespace ExpressionBasis.Solve
             // Pieces without a counterpart follow the surface nearest to them, as it finally moves.
             if (follow != null) Parallel.For(0, shapeCount, parallel, e => follow.Apply(target, result.Shapes[e]));
 
-            Parallel.For(0, shapeCount, parallel, e =>
-            {
-                result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, s => align.ApplyToGradient(frames.Gradient(s, shapes[e])));
-            });
-            Phase("measure");
-            // ---- Closure's check: parts that pass through others where the template's do not (Closure.cs).
+            // ---- Closure's check: parts that pass through others where the template's do not are pushed
+            // back out (Closure.cs), before the measuring, which sees the final shapes.
             if (closure != null)
             {
                 closure.CheckPassThrough(result, input, fixedVertices, vertices, frames.Valid, options.Closure, sourceDiagonal, targetDiagonal, parallel);
                 Phase("closure check");
             }
             // ---- end closure
+
+            if (options.Measure)
+            {
+                result.Statistics = new ShapeStatistics[shapeCount];
+                // P_t = W W⁺ of each used target triangle, the same for every shape.
+                var projection = new Mat3[op.Valid.Length];
+                for (int p = 0; p < map.Count; p++)
+                    if (weight[p] > 0) projection[map.Target[p]] = op.Apply(map.Target[p], target);
+                Parallel.For(0, shapeCount, parallel, e =>
+                {
+                    var gradients = gradientBuffers.Rent();
+                    frames.AlignedGradients(shapes[e], align.Rotation, gradients);
+                    result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, gradients, projection);
+                    gradientBuffers.Return(gradients);
+                });
+                Phase("measure");
+            }
             return result;
         }
 
@@ -331,7 +358,7 @@ namespace ExpressionBasis.Solve
         }
 
         static ShapeStatistics Measure(Vec3[] x, Vec3[] target, TargetGradientOperator op, TriangleMap map, double[] weight,
-                                       Func<int, Mat3> sourceGradient)
+                                       Mat3[] sourceGradient, Mat3[] targetProjection)
         {
             double max = 0, sum = 0;
             for (int v = 0; v < x.Length; v++)
@@ -346,8 +373,8 @@ namespace ExpressionBasis.Solve
                 double w = weight[p];
                 if (!(w > 0)) continue;
                 int t = map.Target[p];
-                var projection = op.Apply(t, target); // P_t = W W⁺: the target plane's projection
-                var wanted = sourceGradient(map.Source[p]) * projection;
+                var projection = targetProjection[t]; // P_t = W W⁺: the target plane's projection
+                var wanted = sourceGradient[map.Source[p]] * projection;
                 residual += w * (op.Apply(t, x) - wanted).FrobeniusSquared;
                 change += w * (wanted - projection).FrobeniusSquared;
             }

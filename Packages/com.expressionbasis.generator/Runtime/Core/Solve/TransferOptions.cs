@@ -46,5 +46,30 @@ namespace ExpressionBasis.Solve
         /// in <see cref="TransferResult.LinearSystem"/> (for `bench`, which times other solvers on
         /// the very same system).</summary>
         public bool KeepLinearSystem { get; set; }
+
+        /// <summary>A count of the bytes allocated so far, all threads (`bench` gives
+        /// GC.GetTotalAllocatedBytes, which netstandard2.1 lacks); when set, each phase's allocations
+        /// are recorded beside its time (TransferResult.Allocations, GenerateResult.Allocations).</summary>
+        public System.Func<long> AllocatedBytes { get; set; }
+
+        /// <summary>Every parallel loop's bound: <see cref="Threads"/> where given, else the cores;
+        /// never unbounded, which on a loaded machine lets the thread pool's growing thread count
+        /// run (and hold buffers for) more shapes at once.</summary>
+        public int DegreeOfParallelism => Threads > 0 ? Threads : System.Environment.ProcessorCount;
+
+        /// <summary>Compute <see cref="TransferResult.Statistics"/> (the report's displacements and
+        /// gradient residuals, about a tenth of the ICT job). The job turns it off unless a sink
+        /// reads them (<see cref="Pipeline.IMeasuredSink"/>); off, Statistics is null.</summary>
+        public bool Measure { get; set; } = true;
+
+        /// <summary>These options with <see cref="Measure"/> set to <paramref name="measure"/>
+        /// (the caller's are left as they are).</summary>
+        public TransferOptions WithMeasure(bool measure)
+        {
+            if (Measure == measure) return this;
+            var copy = (TransferOptions)MemberwiseClone();
+            copy.Measure = measure;
+            return copy;
+        }
     }
 }

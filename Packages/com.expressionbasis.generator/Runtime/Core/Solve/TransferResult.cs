@@ -47,6 +47,8 @@ namespace ExpressionBasis.Solve
         public List<string> Warnings { get; } = new List<string>();
         /// <summary>Seconds per phase, in the order they ran.</summary>
         public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
+        /// <summary>Bytes allocated in each phase, where <see cref="TransferOptions.AllocatedBytes"/> is set.</summary>
+        public List<KeyValuePair<string, long>> Allocations { get; } = new List<KeyValuePair<string, long>>();
     }
 
     /// <summary>(Gᵀ G)_ff (upper triangle) and its right-hand sides, as the solve got them.</summary>
