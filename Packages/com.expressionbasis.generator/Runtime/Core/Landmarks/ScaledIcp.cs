@@ -1,0 +1,73 @@
+using System;
+using System.Collections.Generic;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Landmarks
+{
+    /// <summary>
+    /// Iterative closest points with scale: from a starting similarity, each round pairs every
+    /// template sample with the closest target surface point whose normal faces the same way,
+    /// drops the pairs beyond <see cref="TrimFactor"/> × the median distance (parts one mesh has
+    /// and the other lacks) and refits the similarity to the rest (<see cref="SimilarityTransform.Fit"/>).
+    /// </summary>
+    public static class ScaledIcp
+    {
+        public const double TrimFactor = 2.5;
+
+        public sealed class Result
+        {
+            public SimilarityTransform Transform { get; set; }
+            /// <summary>Median sample-to-surface distance ÷ the scaled template's diagonal: the
+            /// robust residual, independent of either mesh's unit.</summary>
+            public double Residual { get; set; }
+            public int Rounds { get; set; }
+        }
+
+        public static Result Run(IReadOnlyList<Vec3> samples, IReadOnlyList<Vec3> normals, double sampleDiagonal, TriangleTree target,
+                                 SimilarityTransform start, int rounds)
+        {
+            var transform = start;
+            int n = samples.Count;
+            var distance = new double[n];
+            var closest = new Vec3[n];
+            var found = new bool[n];
+            double residual = double.PositiveInfinity;
+            int done = 0;
+            for (int round = 0; round <= rounds; round++)
+            {
+                for (int i = 0; i < n; i++)
+                {
+                    var hit = target.Closest(transform.Apply(samples[i]), transform.Rotation * normals[i]);
+                    found[i] = hit.Found;
+                    closest[i] = hit.Point;
+                    distance[i] = hit.Found ? hit.Distance : double.PositiveInfinity;
+                }
+                double median = Median(distance);
+                residual = median / (transform.Scale * sampleDiagonal);
+                if (round == rounds || !(median < double.PositiveInfinity)) break;
+                var from = new List<Vec3>(n);
+                var to = new List<Vec3>(n);
+                double cut = Math.Max(TrimFactor * median, 1e-12 * transform.Scale * sampleDiagonal);
+                for (int i = 0; i < n; i++)
+                    if (found[i] && distance[i] <= cut) { from.Add(samples[i]); to.Add(closest[i]); }
+                if (from.Count < 4) break;
+                var next = SimilarityTransform.Fit(from, to);
+                if (!(next.Scale > 0) || !next.Translation.IsFinite) break;
+                double moved = 0;
+                for (int i = 0; i < n; i += Math.Max(1, n / 64)) moved = Math.Max(moved, (next.Apply(samples[i]) - transform.Apply(samples[i])).Length);
+                transform = next;
+                done = round + 1;
+                if (moved < 1e-5 * transform.Scale * sampleDiagonal) break;
+            }
+            return new Result { Transform = transform, Residual = residual, Rounds = done };
+        }
+
+        public static double Median(double[] values)
+        {
+            var sorted = (double[])values.Clone();
+            Array.Sort(sorted);
+            return sorted.Length == 0 ? double.PositiveInfinity : sorted[sorted.Length / 2];
+        }
+    }
+}
