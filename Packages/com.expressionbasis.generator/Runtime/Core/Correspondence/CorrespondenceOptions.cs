@@ -24,6 +24,15 @@ namespace ExpressionBasis.Correspondence
         /// that lies within this many rings of the covered surface everywhere (a hole, a thin strip)
         /// is filled at full weight instead.</summary>
         public int CoverageRings { get; set; } = 3;
+        /// <summary>Hold each marker's source vertex at its target vertex (the default). Off: the
+        /// markers only align the meshes and say which pieces match (the marker suggestion's fit,
+        /// whose provisional markers are not yet trusted); then <see cref="RestWeight"/> must be
+        /// above 0 so that the first round is well posed.</summary>
+        public bool HoldMarkers { get; set; } = true;
+        /// <summary>Each fitted vertex is pulled towards its aligned position with this weight (in
+        /// mean target edge lengths, as the closest-point weights) in every round: 0 (the default)
+        /// for none. With rising closest-point weights it makes the fit stiff at first and softer later.</summary>
+        public double RestWeight { get; set; }
     }
 
     /// <summary>The figures of one round, for progress and the report.</summary>

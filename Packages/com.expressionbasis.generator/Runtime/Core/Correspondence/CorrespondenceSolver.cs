@@ -63,7 +63,8 @@ namespace ExpressionBasis.Correspondence
             var isFixed = new bool[unknowns];
             for (int v = 0; v < n; v++)
                 if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched or left out: where aligned
-            foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; }
+            if (options.HoldMarkers)
+                foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; }
             var column = new int[unknowns];
             int size = 0;
             for (int u = 0; u < unknowns; u++) column[u] = isFixed[u] ? -1 : size++;
@@ -121,6 +122,7 @@ namespace ExpressionBasis.Correspondence
                         rz[c] += w * hit.Point.Z;
                     }
                 }
+                if (options.RestWeight > 0) AddRest(a, diagonal, rx, ry, rz, column, aligned, options.RestWeight / (edge * edge));
                 SparseCholesky chol;
                 try { chol = SparseCholesky.Create(a, ordering); }
                 catch (Exception e) when (!(e is OutOfMemoryException))
@@ -192,6 +194,20 @@ namespace ExpressionBasis.Correspondence
             }
             asm.AddDiagonalStructure(); // so each round adds its closest-point weights in place
             return asm;
+        }
+
+        /// <summary>w_R Σ ‖v_i − a_i‖² over the free vertices, a_i the aligned position (<see cref="CorrespondenceOptions.RestWeight"/>).</summary>
+        static void AddRest(CSparse.Storage.CompressedColumnStorage<double> a, int[] diagonal, double[] rx, double[] ry, double[] rz, int[] column, Vec3[] aligned, double w)
+        {
+            for (int v = 0; v < aligned.Length; v++)
+            {
+                int c = column[v];
+                if (c < 0) continue;
+                a.Values[diagonal[c]] += w;
+                rx[c] += w * aligned[v].X;
+                ry[c] += w * aligned[v].Y;
+                rz[c] += w * aligned[v].Z;
+            }
         }
 
         internal static double MeanEdgeLength(Vec3[] p, int[] tri)

@@ -14,13 +14,22 @@ namespace ExpressionBasis.Correspondence
         public readonly int Source;
         public readonly int Target;
         public readonly string Name;
+        /// <summary>How sure a suggested marker is, 0–1 (<c>suggest-markers</c>); null for a marker placed by hand.</summary>
+        public readonly double? Confidence;
 
-        public MarkerPair(int source, int target, string name = null) { Source = source; Target = target; Name = name; }
+        public MarkerPair(int source, int target, string name = null, double? confidence = null)
+        {
+            Source = source;
+            Target = target;
+            Name = name;
+            Confidence = confidence;
+        }
     }
 
     /// <summary>
     /// Correspondence markers, and their versioned file format (a contract other tools rely on):
-    /// {"format": "expression-basis-markers", "version": 1, "pairs": [{"source": 123, "target": 456, "name": "…"}, …]}
+    /// {"format": "expression-basis-markers", "version": 1, "pairs": [{"source": 123, "target": 456, "name": "…", "confidence": 0.9}, …]}
+    /// ("name" and "confidence" optional; a reader ignores keys it does not know, so older readers take suggested files).
     /// Engine-free: Unity's CorrespondenceMarkers asset holds the same data.
     /// </summary>
     public sealed class MarkerSet
@@ -72,7 +81,14 @@ namespace ExpressionBasis.Correspondence
                     label = n as string;
                     if (label == null) throw new MarkerException(name, line, $"pair {i + 1}: \"name\" must be a string");
                 }
-                set.Pairs.Add(new MarkerPair(s, t, label));
+                double? confidence = null;
+                if (p.TryGetValue("confidence", out var c) && c != null)
+                {
+                    if (!(c is double cd) || !(cd >= 0 && cd <= 1))
+                        throw new MarkerException(name, line, $"pair {i + 1}: \"confidence\" must be a number from 0 to 1");
+                    confidence = cd;
+                }
+                set.Pairs.Add(new MarkerPair(s, t, label, confidence));
             }
             return set;
         }
@@ -94,6 +110,7 @@ namespace ExpressionBasis.Correspondence
             {
                 w.BeginObject().Property("source", p.Source).Property("target", p.Target);
                 if (p.Name != null) w.Property("name", p.Name);
+                if (p.Confidence.HasValue) w.Property("confidence", Math.Round(p.Confidence.Value, 4));
                 w.EndObject();
             }
             w.EndArray().EndObject();

@@ -45,7 +45,7 @@ namespace ExpressionBasis.Landmarks
         public const double TieMargin = 1.15;
         /// <summary>A symmetry lead under this factor leaves a tie undecided: the pose is ambiguous.</summary>
         public const double SymmetryMargin = 1.25;
-        const int CoarseSamples = 300, CoarseRounds = 12, FineSamples = 1500, FineRounds = 40, Finalists = 4;
+        const int CoarseSamples = 200, CoarseRounds = 10, FineSamples = 800, FineRounds = 25, Finalists = 4;
 
         public static PoseResult Find(Vec3[] source, int[] sourceTriangles, Vec3[] target, TriangleTree targetTree, LandmarkSet landmarks)
         {

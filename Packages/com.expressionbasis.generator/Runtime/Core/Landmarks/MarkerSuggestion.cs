@@ -1,0 +1,105 @@
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Linq;
+using System.Threading;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+
+namespace ExpressionBasis.Landmarks
+{
+    /// <summary>One suggested marker: a landmark and its target vertex.</summary>
+    public sealed class SuggestedMarker
+    {
+        public string Name { get; set; }
+        public int Source { get; set; }
+        public int Target { get; set; }
+        public double Confidence { get; set; }
+        public double FitDistance { get; set; }
+        public double Gap { get; set; }
+        /// <summary>A pair the user clicked (kept as given, confidence 1).</summary>
+        public bool Clicked { get; set; }
+    }
+
+    public sealed class SuggestionResult
+    {
+        public PoseResult Pose { get; set; }
+        /// <summary>In the landmarks' order.</summary>
+        public List<SuggestedMarker> Markers { get; } = new List<SuggestedMarker>();
+        /// <summary>The template after the non-rigid fit, in the target's frame.</summary>
+        public Vec3[] Fitted { get; set; }
+        public List<CorrespondenceRound> Rounds { get; } = new List<CorrespondenceRound>();
+        /// <summary>Seconds of each phase, in order.</summary>
+        public List<KeyValuePair<string, double>> Phases { get; } = new List<KeyValuePair<string, double>>();
+
+        public MarkerSet ToMarkerSet() => new MarkerSet(Markers.Select(m => new MarkerPair(m.Source, m.Target, m.Name, m.Confidence)));
+    }
+
+    /// <summary>
+    /// Suggests every landmark's target vertex: the pose (found, <see cref="PoseSearch"/>, or set
+    /// by a few clicked pairs), a non-rigid fit of the template onto the target (the
+    /// correspondence solve with the landmarks' provisional targets only aligning and matching
+    /// pieces, not held: a light pull towards the posed template (<see cref="CorrespondenceOptions.RestWeight"/>) for the first round,
+    /// softer as the closest-point weights rise), then each fitted landmark's vertex
+    /// (<see cref="LandmarkTargets"/>).
+    /// </summary>
+    public static class MarkerSuggestion
+    {
+        /// <summary>The fit's schedule: closest-point weights, and the pull towards the posed template.</summary>
+        public static readonly double[] ClosestPointWeights = { 1, 10, 100, 1000 };
+        public const double RestWeight = 1e-3;
+
+        public static SuggestionResult Run(Vec3[] source, int[] sourceTriangles, LandmarkSet landmarks, Vec3[] target, int[] targetTriangles,
+                                           MarkerSet clicked = null, CancellationToken cancel = default)
+        {
+            var result = new SuggestionResult();
+            var clock = Stopwatch.StartNew();
+            void Phase(string name) { result.Phases.Add(new KeyValuePair<string, double>(name, clock.Elapsed.TotalSeconds)); clock.Restart(); }
+
+            var tree = new TriangleTree(target, targetTriangles);
+            Phase("target search tree");
+            result.Pose = clicked != null && clicked.Pairs.Count > 0 ? FromClicks(source, target, clicked) : PoseSearch.Find(source, sourceTriangles, target, tree, landmarks);
+            var pose = result.Pose.Transform;
+            var posed = pose.Apply(source);
+            Phase("pose");
+            cancel.ThrowIfCancellationRequested();
+
+            var finder = new LandmarkTargets(target, targetTriangles, tree);
+            var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
+            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex]).Vertex, l.Name)));
+            var options = new CorrespondenceOptions
+            {
+                Align = false, HoldMarkers = false, RestWeight = RestWeight, ClosestPointWeights = ClosestPointWeights,
+            };
+            var use = MeshCorrespondence.MarkedTriangles(posed, sourceTriangles, provisional);
+            var fit = CorrespondenceSolver.Deform(posed, sourceTriangles, target, targetTriangles, provisional, options, null, cancel, use);
+            result.Fitted = fit.Deformed;
+            result.Rounds.AddRange(fit.Rounds);
+            Phase("non-rigid fit");
+
+            var normals = MeshAdjacency.VertexNormals(fit.Deformed, sourceTriangles);
+            var byClick = new Dictionary<int, MarkerPair>();
+            if (clicked != null) foreach (var p in clicked.Pairs) byClick[p.Source] = p;
+            foreach (var l in landmarks.Landmarks)
+            {
+                if (byClick.TryGetValue(l.Vertex, out var click))
+                {
+                    result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = click.Target, Confidence = 1, Clicked = true });
+                    continue;
+                }
+                var t = finder.Find(fit.Deformed[l.Vertex], normals[l.Vertex]);
+                result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = t.Vertex, Confidence = t.Confidence, FitDistance = t.FitDistance, Gap = t.Gap });
+            }
+            Phase("landmark targets");
+            return result;
+        }
+
+        /// <summary>The pose from 3 to 10 clicked pairs (the similarity fitted to them).</summary>
+        static PoseResult FromClicks(Vec3[] source, Vec3[] target, MarkerSet clicked)
+        {
+            var t = SimilarityTransform.Fit(clicked.Pairs.Select(p => source[p.Source]).ToList(), clicked.Pairs.Select(p => target[p.Target]).ToList());
+            double size = t.Scale * Bounds.Diagonal(source);
+            return new PoseResult { Transform = t, Residual = t.RmsError / Math.Max(size, double.Epsilon), Lead = double.PositiveInfinity, Source = "clicked" };
+        }
+    }
+}
