@@ -88,6 +88,8 @@ marker touches are left out of the map (--require-all-pieces refuses them).";
 commands:
   generate    transfer the source's expressions onto a target face (try it with no arguments)
   correspond  compute and save the triangle map between meshes of different topology
+  landmarks   write a template's landmarks file (--from-ict: the ICT Face Model's 68)
+  suggest-markers  find the target's pose and propose a marker for every landmark
   bench       time each phase of generate, or the ICT Face Model (--ict DIR)
 
 `expression-basis <command> --help` describes a command.";
@@ -111,6 +113,12 @@ commands:
                     case "correspond":
                         if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(CorrespondUsage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
                         return Correspond(rest, output, err, cancel);
+                    case "landmarks":
+                        if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(LandmarksCommand.Usage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
+                        return LandmarksCommand.Run(rest, output, err);
+                    case "suggest-markers":
+                        if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(SuggestMarkersCommand.Usage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
+                        return SuggestMarkersCommand.Run(rest, output, err, cancel);
                     default:
                         throw new UsageException($"unknown command '{args[0]}'\n\n{MainUsage}");
                 }

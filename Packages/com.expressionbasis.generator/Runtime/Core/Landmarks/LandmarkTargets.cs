@@ -50,11 +50,14 @@ namespace ExpressionBasis.Landmarks
             _diagonal = Math.Max(Bounds.Diagonal(target), double.Epsilon);
         }
 
-        /// <summary>The target vertex for a landmark fitted at <paramref name="point"/> with the template's normal <paramref name="normal"/> there.</summary>
-        public LandmarkTarget Find(Vec3 point, Vec3 normal)
+        /// <summary>The target vertex for a landmark fitted at <paramref name="point"/> with the template's normal
+        /// <paramref name="normal"/> there, on the target pieces <paramref name="allowed"/> (by
+        /// <paramref name="trianglePiece"/>; null: any), so that an eyelid landmark does not land on an eyeball or a lash.</summary>
+        public LandmarkTarget Find(Vec3 point, Vec3 normal, int[] trianglePiece, bool[] allowed)
         {
-            var hit = _tree.Closest(point, normal);
-            if (!hit.Found) hit = _tree.Closest(point, Vec3.Zero); // no triangle faces that way (a degenerate normal)
+            var hit = _tree.Closest(point, normal, double.PositiveInfinity, trianglePiece, allowed);
+            if (!hit.Found) hit = _tree.Closest(point, Vec3.Zero, double.PositiveInfinity, trianglePiece, allowed); // no triangle faces that way
+            if (!hit.Found) hit = _tree.Closest(point, Vec3.Zero);
             int best = -1;
             double bestDistance = double.PositiveInfinity;
             for (int k = 0; k < 3; k++)

@@ -66,7 +66,8 @@ namespace ExpressionBasis.Landmarks
 
             var finder = new LandmarkTargets(target, targetTriangles, tree);
             var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
-            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex]).Vertex, l.Name)));
+            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));
+            var pieces = new TargetPieceVote(source.Length, sourceTriangles, target.Length, targetTriangles, provisional);
             var options = new CorrespondenceOptions
             {
                 Align = false, HoldMarkers = false, RestWeight = RestWeight, ClosestPointWeights = ClosestPointWeights,
@@ -87,7 +88,7 @@ namespace ExpressionBasis.Landmarks
                     result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = click.Target, Confidence = 1, Clicked = true });
                     continue;
                 }
-                var t = finder.Find(fit.Deformed[l.Vertex], normals[l.Vertex]);
+                var t = finder.Find(fit.Deformed[l.Vertex], normals[l.Vertex], pieces.TargetTrianglePiece, pieces.AllowedFor(l.Vertex));
                 result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = t.Vertex, Confidence = t.Confidence, FitDistance = t.FitDistance, Gap = t.Gap });
             }
             Phase("landmark targets");
