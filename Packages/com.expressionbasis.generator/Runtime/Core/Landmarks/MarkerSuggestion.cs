@@ -45,9 +45,19 @@ namespace ExpressionBasis.Landmarks
     /// </summary>
     public static class MarkerSuggestion
     {
-        /// <summary>The fit's schedule: closest-point weights, and the pull towards the posed template.</summary>
-        public static readonly double[] ClosestPointWeights = { 1, 10, 100, 1000 };
+        /// <summary>The fit's schedule: closest-point weights rising slowly, most of them twice, so that
+        /// the template settles at each stiffness before the next (with one round per weight, as the
+        /// marker-held solve has, the identity mix's suggested markers gave a 3.5× worse transfer
+        /// than the true landmarks; with these, 2.7×).</summary>
+        public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 3, 10, 10, 100, 1000 };
         public const double RestWeight = 1e-3;
+
+        /// <summary>The fit's options: the correspondence solve's, markers not held.</summary>
+        public static CorrespondenceOptions FitOptions() => new CorrespondenceOptions
+        {
+            Align = false, HoldMarkers = false, RestWeight = RestWeight, 
+            ClosestPointWeights = ClosestPointWeights,
+        };
 
         public static SuggestionResult Run(Vec3[] source, int[] sourceTriangles, LandmarkSet landmarks, Vec3[] target, int[] targetTriangles,
                                            MarkerSet clicked = null, CancellationToken cancel = default)
@@ -68,10 +78,7 @@ namespace ExpressionBasis.Landmarks
             var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
             var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));
             var pieces = new TargetPieceVote(source.Length, sourceTriangles, target.Length, targetTriangles, provisional);
-            var options = new CorrespondenceOptions
-            {
-                Align = false, HoldMarkers = false, RestWeight = RestWeight, ClosestPointWeights = ClosestPointWeights,
-            };
+            var options = FitOptions();
             var use = MeshCorrespondence.MarkedTriangles(posed, sourceTriangles, provisional);
             var fit = CorrespondenceSolver.Deform(posed, sourceTriangles, target, targetTriangles, provisional, options, null, cancel, use);
             result.Fitted = fit.Deformed;
