@@ -22,6 +22,7 @@ namespace ExpressionBasis.Cli
 @"usage: expression-basis bench [generate's arguments]
        expression-basis bench --ict DIR [--no-reference] [--no-locality]
        expression-basis bench --ict-face DIR
+       expression-basis bench --suggest DIR
 
 Runs generate and prints the time of each phase (read, gradient operator, factorization,
 solve, write) and the peak memory. --ict DIR runs the ICT Face Model from DIR: its 57
@@ -31,7 +32,9 @@ per-expression factorization on the same input for comparison.
 --ict-face DIR times the different-topology path on the ICT face (vertices 0–9408): the
 correspondence from the 68 landmarks onto a re-tessellated copy of a seeded identity, the
 transfer of all 57 expressions through M against the same-topology transfer of that face,
-and both again for a target with 4× the vertices (midpoint subdivision).";
+and both again for a target with 4× the vertices (midpoint subdivision).
+--suggest DIR times suggest-markers phase by phase: the whole ICT head (26,719 vertices) and its
+68 landmarks onto a seeded identity's face re-tessellated and subdivided (37,280 vertices).";
 
         public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err)
         {
@@ -43,6 +46,11 @@ and both again for a target with 4× the vertices (midpoint subdivision).";
                 var rest = args.Where(a => a != "--no-reference" && (a != "--no-locality" || !args.Contains("--ict"))).ToList();
                 GenerateOptions options;
                 string temp = null;
+                if (rest.Count >= 1 && rest[0] == "--suggest")
+                {
+                    if (rest.Count != 2) throw new UsageException("--suggest needs the folder of the ICT Face Model");
+                    return SuggestBench.Run(rest[1], output, err);
+                }
                 if (rest.Count >= 1 && rest[0] == "--ict-face")
                 {
                     if (rest.Count != 2) throw new UsageException("--ict-face needs the folder of the ICT Face Model");

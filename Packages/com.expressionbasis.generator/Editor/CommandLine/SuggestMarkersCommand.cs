@@ -17,7 +17,7 @@ namespace ExpressionBasis.Pipeline
     {
         public const string Usage =
 @"usage: expression-basis suggest-markers --source-neutral S.obj --landmarks L.json --target-neutral T.obj --out M.json
-                                      [--markers few.json] [--report R.json] [--quiet]
+                                      [--markers few.json] [--preview P.png] [--report R.json] [--quiet]
 
 Proposes a marker for each of the template's landmarks (L.json, from `expression-basis
 landmarks`) on a target of another topology, for `generate --markers M.json` or `correspond`.
@@ -31,14 +31,17 @@ Then the template is fitted onto the target (the correspondence solve, markers n
 each fitted landmark takes the nearest target vertex on the surface that faces the same way
 (the right lip, the right eyelid). Each pair in M.json has the landmark's name and a confidence
 (0-1: low where the fit is far from the target or another surface lies close); the log lists
-the least confident first: check those before use.";
+the least confident first: check those before use. --preview P.png draws the template and the
+target side by side, front and side views, each landmark a numbered dot (coloured by confidence on
+the target) with a legend of the numbers and names; --report R.json gives the pose, its candidates,
+every marker's figures and the time of each phase.";
 
         /// <summary>Clicked pairs: enough to set a pose, few enough to be clicks.</summary>
         public const int MinClicks = 3, MaxClicks = 10;
 
         public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err, CancellationToken cancel = default)
         {
-            string source = null, landmarks = null, target = null, outPath = null, clicks = null, report = null;
+            string source = null, landmarks = null, target = null, outPath = null, clicks = null, report = null, preview = null;
             bool quiet = false;
             for (int i = 0; i < args.Count; i++)
             {
@@ -50,6 +53,7 @@ the least confident first: check those before use.";
                     case "--out": outPath = CommandLine.Value(args, ref i); break;
                     case "--markers": clicks = CommandLine.Value(args, ref i); break;
                     case "--report": report = CommandLine.Value(args, ref i); break;
+                    case "--preview": preview = CommandLine.Value(args, ref i); break;
                     case "--quiet": quiet = true; break;
                     default: throw new UsageException($"unknown option '{args[i]}' for suggest-markers (see `expression-basis suggest-markers --help`)");
                 }
@@ -65,6 +69,7 @@ the least confident first: check those before use.";
             }
             var outputs = new List<KeyValuePair<string, string>> { new KeyValuePair<string, string>("--out", outPath) };
             if (report != null) outputs.Add(new KeyValuePair<string, string>("--report", report));
+            if (preview != null) outputs.Add(new KeyValuePair<string, string>("--preview", preview));
             OutputGuard.CheckCollisions(outputs, message => new UsageException(message));
             OutputGuard.Check(null, outputs.Select(o => o.Value), inputs, message => new UsageException(message));
             var log = quiet ? TextWriter.Null : err;
@@ -86,6 +91,7 @@ the least confident first: check those before use.";
             var result = MarkerSuggestion.Run(s.Positions, s.Triangles, set, t.Positions, t.Triangles, clicked, cancel);
             var markers = result.ToMarkerSet();
             AtomicFile.WriteAllText(outPath, markers.ToJson());
+            if (preview != null) AtomicFile.WriteBytes(preview, Output.MarkerPreview.Render(s.Positions, s.Triangles, t.Positions, t.Triangles, result));
             if (report != null) AtomicFile.WriteAllText(report, Report(result, read, clock.Elapsed.TotalSeconds));
 
             log.WriteLine(PoseLine(result.Pose));

@@ -76,6 +76,7 @@ namespace ExpressionBasis.Unity
 
         public void Add(MarkerPair pair) => pairs.Add(pair);
         public void RemoveAt(int index) => pairs.RemoveAt(index);
+        public void SetAt(int index, MarkerPair pair) => pairs[index] = pair;
         public void Clear() => pairs.Clear();
 
         /// <summary>A copy of the pairs as the core's marker set, for validation, files and the correspondence.</summary>

@@ -24,5 +24,18 @@ namespace ExpressionBasis.Unity.EditorTools
             if (targetChanged) markers.TargetMesh = target;
             return true;
         }
+
+        /// <summary>Moves pair <paramref name="index"/>'s target to vertex <paramref name="target"/>
+        /// (a dot dragged in the Scene view), keeping its source, name and no confidence (a person
+        /// placed it). <paramref name="record"/> is called once before a real change; returns whether anything changed.</summary>
+        public static bool MoveTarget(CorrespondenceMarkers markers, int index, int target, Action<CorrespondenceMarkers> record)
+        {
+            if (index < 0 || index >= markers.Pairs.Count || target < 0) return false;
+            var p = markers.Pairs[index];
+            if (p.Target == target) return false;
+            record(markers);
+            markers.SetAt(index, new Correspondence.MarkerPair(p.Source, target, p.Name));
+            return true;
+        }
     }
 }

@@ -15,16 +15,22 @@ namespace ExpressionBasis.Unity
         [SerializeField] int source;
         [SerializeField] int target;
         [SerializeField] string name;
+        // A suggested marker's confidence (suggest-markers); hasConfidence false for one placed by
+        // hand and for assets saved before it existed (Unity reads a missing field as 0/false).
+        [SerializeField] bool hasConfidence;
+        [SerializeField] double confidence;
 
         public SerializedMarkerPair(MarkerPair pair)
         {
             source = pair.Source;
             target = pair.Target;
             name = pair.Name;
+            hasConfidence = pair.Confidence.HasValue;
+            confidence = pair.Confidence ?? 0;
         }
 
         /// <summary>The core's pair; Unity stores a missing name as "", which reads back as none.</summary>
-        public MarkerPair ToCore() => new MarkerPair(source, target, string.IsNullOrEmpty(name) ? null : name);
+        public MarkerPair ToCore() => new MarkerPair(source, target, string.IsNullOrEmpty(name) ? null : name, hasConfidence ? confidence : (double?)null);
 
         public static implicit operator MarkerPair(SerializedMarkerPair p) => p.ToCore();
         public static implicit operator SerializedMarkerPair(MarkerPair p) => new SerializedMarkerPair(p);

@@ -228,8 +228,9 @@ namespace ExpressionBasis.Output
 
         public static string ViewName(ContactSheetView view) => view == ContactSheetView.ThreeQuarter ? "three-quarter" : "front";
 
-        /// <summary>An orthographic camera for one row and view, framed on the row's neutral.</summary>
-        struct Camera
+        /// <summary>An orthographic camera for one row and view, framed on the row's neutral
+        /// (internal: the marker preview draws its tiles with it).</summary>
+        internal struct Camera
         {
             public Vec3 Right, Up, Forward;
             public double Scale, CentreX, CentreY;
@@ -265,7 +266,7 @@ namespace ExpressionBasis.Output
             }
         }
 
-        static void DrawTile(Image image, int x0, int y0, int tile, double[] depth, Vec3[] p, Vec3[] normals, int[] tri,
+        internal static void DrawTile(Image image, int x0, int y0, int tile, double[] depth, Vec3[] p, Vec3[] normals, int[] tri,
                              Camera cam, (byte r, byte g, byte b) colour, double[] motion)
         {
             for (int i = 0; i < depth.Length; i++) depth[i] = double.MaxValue;
@@ -311,7 +312,7 @@ namespace ExpressionBasis.Output
             }
         }
 
-        static void Fill(Image image, int x0, int y0, int w, int h, (byte r, byte g, byte b) colour)
+        internal static void Fill(Image image, int x0, int y0, int w, int h, (byte r, byte g, byte b) colour)
         {
             for (int y = y0; y < y0 + h; y++)
                 for (int x = x0; x < x0 + w; x++)
