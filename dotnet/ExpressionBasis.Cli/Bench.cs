@@ -23,6 +23,7 @@ namespace ExpressionBasis.Cli
        expression-basis bench --ict DIR [--no-reference] [--no-locality]
        expression-basis bench --ict-face DIR
        expression-basis bench --ict-head-face DIR
+       expression-basis bench --suggest DIR
 
 Runs generate and prints the time of each phase (read, gradient operator, factorization,
 solve, write) and the peak memory. --ict DIR runs the ICT Face Model from DIR: its 57
@@ -38,7 +39,9 @@ and both again for a target with 4× the vertices (midpoint subdivision), then t
 onto that target; with the time of each round of the correspondence solver.
 --ict-head-face DIR times what closure and locality add to the transfer: the whole ICT head
 (57 expressions) onto a re-tessellated ICT face from the 68 landmarks, with closure and
-locality off, each alone and both.";
+locality off, each alone and both.
+--suggest DIR times suggest-markers phase by phase: the whole ICT head (26,719 vertices) and its
+68 landmarks onto a seeded identity's face re-tessellated and subdivided (37,280 vertices).";
 
         public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err)
         {
@@ -54,6 +57,11 @@ locality off, each alone and both.";
                 {
                     if (rest.Count != 2) throw new UsageException("--ict-head-face needs the folder of the ICT Face Model");
                     return HeadOntoFaceBench.Run(rest[1], output);
+                }
+                if (rest.Count >= 1 && rest[0] == "--suggest")
+                {
+                    if (rest.Count != 2) throw new UsageException("--suggest needs the folder of the ICT Face Model");
+                    return SuggestBench.Run(rest[1], output, err);
                 }
                 if (rest.Count >= 1 && rest[0] == "--ict-face")
                 {
