@@ -183,22 +183,27 @@ commands:
             output.WriteLine($"sample inputs: {input}");
             output.WriteLine($"glTF with morph targets: {options.GltfPath}");
             output.WriteLine($"contact sheet: {options.PreviewPath}");
+            if (code != ExitCode.Success) return code;
+            // The same expressions onto a face of another tessellation, through the markers.
+            var other = Path.Combine(root, "other_topology");
+            var otherOptions = new GenerateOptions
+            {
+                SourceNeutral = options.SourceNeutral,
+                TargetNeutral = Path.Combine(input, SampleFiles.OtherTargetNeutral),
+                MarkersPath = Path.Combine(input, SampleFiles.OtherTargetMarkers),
+                OutputFolder = Path.Combine(other, "output"),
+                ReportPath = Path.Combine(other, "report.json"),
+                GltfPath = Path.Combine(other, "target_expressions.gltf"),
+                PreviewPath = Path.Combine(other, "contact_sheet.png"),
+            };
+            otherOptions.SourceShapes.Add(Path.Combine(input, SampleFiles.SourceExpressions));
+            code = Generate(otherOptions, output, err, cancel);
+            output.WriteLine($"other topology (with markers): contact sheet {otherOptions.PreviewPath}");
             return code;
         }
 
-        /// <summary>Writes the sample's source neutral, six expressions and target neutral.</summary>
-        public static void WriteSample(string folder)
-        {
-            var src = SampleHead.SourceProportions;
-            AtomicFile.WriteAllText(Path.Combine(folder, "source_neutral.obj"), MeshToString.Write(SampleHead.Neutral(src, "source_neutral"), SampleHead.Neutral(src, "n").Positions));
-            foreach (var e in SampleHead.ExpressionNames)
-            {
-                var mesh = SampleHead.Expression(src, e, e);
-                AtomicFile.WriteAllText(Path.Combine(folder, "source_expressions", e + ".obj"), MeshToString.Write(mesh, mesh.Positions));
-            }
-            var target = SampleHead.Neutral(SampleHead.TargetProportions, "target_neutral");
-            AtomicFile.WriteAllText(Path.Combine(folder, "target_neutral.obj"), MeshToString.Write(target, target.Positions));
-        }
+        /// <summary>Writes the sample's source neutral and expressions and its two targets (<see cref="SampleFiles"/>).</summary>
+        public static void WriteSample(string folder) => SampleFiles.Write(folder);
 
         static int Correspond(IReadOnlyList<string> args, TextWriter output, TextWriter err, CancellationToken cancel)
         {
