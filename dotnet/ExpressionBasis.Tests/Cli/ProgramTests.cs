@@ -59,7 +59,7 @@ namespace ExpressionBasis.Tests.Cli
             using (var temp = new TempFolder())
             {
                 var input = temp.File("in");
-                Pipeline.CommandLine.WriteSample(input);
+                ExpressionBasis.Samples.SampleHeadFiles.Write(input);
                 int code = Run(out var output, out var err, "bench", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
                     "--source-shapes", Path.Combine(input, "source_expressions"), "--target-neutral", Path.Combine(input, "target_neutral.obj"),
                     "--out", temp.File("out"));

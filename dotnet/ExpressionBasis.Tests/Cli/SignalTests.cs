@@ -34,7 +34,7 @@ namespace ExpressionBasis.Tests.Cli
             RequirePosix();
             using var temp = new TempFolder();
             var input = temp.File("input");
-            Pipeline.CommandLine.WriteSample(input);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(input);
             // A target that is a FIFO nobody writes to: the run blocks in its read phase, which is
             // where a signal finds a long job on a slow disk or network share.
             var fifo = temp.File("target.obj");

@@ -18,7 +18,7 @@ namespace ExpressionBasis.Unity.EditorTools.Tests
         public void WriteSample()
         {
             _dir = Path.Combine(Path.GetTempPath(), "eb-unity-" + GetType().Name + "-" + Guid.NewGuid().ToString("N"));
-            CommandLine.WriteSample(_dir);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(_dir);
         }
 
         [TearDown]

@@ -24,7 +24,7 @@ namespace ExpressionBasis.Samples
         {
             Size = 11, Width = 0.90, Height = 0.90, Depth = 0.88,
             Nose = 1.45, Brow = 1.5, Cheekbones = 1.6, Chin = 1.6, Lips = 1.3, JawTaper = 0.10,
-            EyeOpening = 0.11, EyeRadius = 0.125, NeckRadius = 0.47,
+            EyeOpening = 0.14, EyeRadius = 0.125, NeckRadius = 0.47,
         };
 
         /// <summary>A third character of other proportions and another tessellation (so the

@@ -21,7 +21,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
         static string WriteSample(TempFolder temp)
         {
             var folder = temp.File("input");
-            Pipeline.CommandLine.WriteSample(folder);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(folder);
             return folder;
         }
 
@@ -34,17 +34,26 @@ namespace ExpressionBasis.Tests.CommandLineTests
                 try
                 {
                     Directory.SetCurrentDirectory(temp.Path);
-                    var (code, output, _) = Run("generate");
+                    var (code, output, error) = Run("generate");
                     Assert.That(code, Is.EqualTo(ExitCode.Success));
                     var outFolder = Path.Combine(temp.Path, "expression-basis-sample", "output");
                     Assert.That(output, Does.Contain(outFolder));
                     var written = Directory.GetFiles(outFolder, "*.obj").Select(Path.GetFileNameWithoutExtension).OrderBy(n => n).ToArray();
-                    Assert.That(written, Is.EqualTo(Samples.SampleHead.ExpressionNames.OrderBy(n => n).ToArray()));
+                    Assert.That(written, Is.EqualTo(Samples.SampleFace.ExpressionNames.OrderBy(n => n).ToArray()));
                     var target = ObjMesh.Read(Path.Combine(temp.Path, "expression-basis-sample", "input", "target_neutral.obj"));
                     Assert.That(target.VertexCount, Is.InRange(2000, 9999), "a few thousand vertices");
                     var happy = ObjMesh.Read(Path.Combine(outFolder, "happiness.obj"));
                     Assert.That(happy.FaceStart, Is.EqualTo(target.FaceStart), "quads stay quads");
                     Assert.That(File.ReadAllText(Path.Combine(temp.Path, "expression-basis-sample", "report.json")), Does.Contain("\"happiness\""));
+                    Assert.That(File.Exists(Path.Combine(temp.Path, "expression-basis-sample", "contact_sheet.png")));
+                    // The same expressions onto the face of another tessellation, through the sample's markers.
+                    var other = Path.Combine(temp.Path, "expression-basis-sample", "other_topology");
+                    var otherTarget = ObjMesh.Read(Path.Combine(temp.Path, "expression-basis-sample", "input", Samples.SampleFiles.OtherTargetNeutral));
+                    Assert.That(otherTarget.VertexCount, Is.Not.EqualTo(target.VertexCount));
+                    var otherWritten = Directory.GetFiles(Path.Combine(other, "output"), "*.obj").Select(Path.GetFileNameWithoutExtension).OrderBy(n => n).ToArray();
+                    Assert.That(otherWritten, Is.EqualTo(written));
+                    Assert.That(File.Exists(Path.Combine(other, "contact_sheet.png")));
+                    Assert.That(error, Does.Not.Contain("markers do not fit"));
                 }
                 finally
                 {

@@ -27,7 +27,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
         static (string source, string shapes, string target) WriteInputs(TempFolder temp, SyntheticMarkerCase c)
         {
             var input = temp.File("input");
-            Pipeline.CommandLine.WriteSample(input);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(input);
             var target = Path.Combine(input, "other_target.obj");
             AtomicFile.WriteAllText(target, MeshToString.Write(c.Target, c.Target.Positions));
             return (Path.Combine(input, "source_neutral.obj"), Path.Combine(input, "source_expressions"), target);

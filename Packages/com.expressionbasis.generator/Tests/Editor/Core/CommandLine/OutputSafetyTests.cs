@@ -26,7 +26,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
         static string Sample(TempFolder temp)
         {
             var input = temp.File("input");
-            Pipeline.CommandLine.WriteSample(input);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(input);
             return input;
         }
 

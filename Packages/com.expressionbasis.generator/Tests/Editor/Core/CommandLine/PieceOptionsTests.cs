@@ -61,7 +61,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
         static (string source, string shapes, string target, string markers) Inputs(TempFolder temp)
         {
             var folder = temp.File("input");
-            Pipeline.CommandLine.WriteSample(folder);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(folder);
             var source = Procedural.SourceNeutral();
             var text = new StringBuilder();
             foreach (var p in source.Positions) text.AppendLine(System.FormattableString.Invariant($"v {p.X:R} {p.Y:R} {p.Z:R}"));

@@ -67,7 +67,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
             using (var temp = new TempFolder())
             {
                 var input = temp.File("input");
-                Pipeline.CommandLine.WriteSample(input);
+                ExpressionBasis.Samples.SampleHeadFiles.Write(input);
                 var sheet = temp.File("sheet.png");
                 var (code, _, error) = Run("generate", "--source-neutral", Path.Combine(input, "source_neutral.obj"),
                     "--source-shapes", Path.Combine(input, "source_expressions"), "--target-neutral", Path.Combine(input, "target_neutral.obj"),

@@ -16,7 +16,7 @@ namespace ExpressionBasis.Tests.Correspondence
         static (string source, string shapes, string target, string markers) Inputs(TempFolder temp)
         {
             var input = temp.File("input");
-            Pipeline.CommandLine.WriteSample(input);
+            ExpressionBasis.Samples.SampleHeadFiles.Write(input);
             var target = SampleHead.Neutral(Procedural.OtherTessellation, "t");
             var targetPath = temp.File("other_tessellation.obj");
             File.WriteAllText(targetPath, MeshToString.Write(target, target.Positions));

@@ -132,7 +132,7 @@ namespace ExpressionBasis.Tests.Correspondence
             using (var temp = new TempFolder())
             {
                 var input = temp.File("input");
-                CommandLine.WriteSample(input);
+                ExpressionBasis.Samples.SampleHeadFiles.Write(input);
                 var source = Path.Combine(input, "source_neutral.obj");
                 var target = SampleHead.Neutral(Procedural.OtherTessellation, "t");
                 var targetPath = temp.File("other_tessellation.obj");

@@ -161,7 +161,7 @@ namespace ExpressionBasis.Tests.Meshes
             using (var temp = new TempFolder())
             {
                 var input = temp.File("input");
-                CommandLine.WriteSample(input);
+                ExpressionBasis.Samples.SampleHeadFiles.Write(input);
                 var target = Path.Combine(input, "target_neutral.obj");
                 var lines = File.ReadAllLines(target);
                 int v = Array.FindIndex(lines, l => l.StartsWith("v ", StringComparison.Ordinal)) + 5;
