@@ -88,6 +88,7 @@ marker touches are left out of the map (--require-all-pieces refuses them).";
 commands:
   generate    transfer the source's expressions onto a target face (try it with no arguments)
   correspond  compute and save the triangle map between meshes of different topology
+  example-character  write a character of other topology made from the ICT Face Model, with markers
   bench       time each phase of generate, or the ICT Face Model (--ict DIR)
 
 `expression-basis <command> --help` describes a command.";
@@ -108,6 +109,9 @@ commands:
                     case "generate":
                         if (rest.Count == 1 && IsHelp(rest[0])) { output.WriteLine(GenerateUsage); return ExitCode.Success; }
                         return rest.Count == 0 ? GenerateSample(output, err, cancel) : Generate(ParseGenerate(rest), output, err, cancel);
+                    case "example-character":
+                        if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(ExampleCharacterCommand.Usage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
+                        return ExampleCharacterCommand.Run(rest, output);
                     case "correspond":
                         if (rest.Count == 0 || (rest.Count == 1 && IsHelp(rest[0]))) { output.WriteLine(CorrespondUsage); return rest.Count == 0 ? ExitCode.Usage : ExitCode.Success; }
                         return Correspond(rest, output, err, cancel);
