@@ -5,10 +5,11 @@ using UnityEditor;
 namespace ExpressionBasis.Samples.Unity
 {
     /// <summary>
-    /// Writes the project's procedural sample into Assets/ExpressionBasisSample: a source head with
-    /// the six basic expressions (happiness, sadness, anger, surprise, disgust, fear) and a target
-    /// head of other proportions on the same topology — the same files `expression-basis generate`
-    /// makes with no arguments. Then open Window → Expression Basis Generator and drag them in.
+    /// Writes the project's procedural sample into Assets/ExpressionBasisSample: a source face with
+    /// 24 expressions (ARKit-named motions and the six basic emotions), a target face of other
+    /// proportions on the same topology, and a target of another topology with its markers — the
+    /// same files `expression-basis generate` makes with no arguments. Then open
+    /// Window → Expression Basis Generator and drag them in.
     /// </summary>
     public static class ProceduralHeadSample
     {
@@ -30,7 +31,8 @@ namespace ExpressionBasis.Samples.Unity
                 AssetDatabase.StopAssetEditing();
             }
             EditorUtility.DisplayDialog("Expression Basis Generator",
-                "The sample is in " + Folder + ":\n- source_neutral.obj\n- source_expressions/*.obj (6)\n- target_neutral.obj\n\n" +
+                "The sample is in " + Folder + ":\n- source_neutral.obj\n- source_expressions/*.obj (24)\n- target_neutral.obj\n" +
+                "- other_topology_target.obj and other_topology_markers.json (pairs of vertex indices)\n\n" +
                 "Open Window → Expression Basis Generator and drag them in.", "OK");
         }
     }
