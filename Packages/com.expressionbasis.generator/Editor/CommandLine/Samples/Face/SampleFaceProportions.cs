@@ -33,9 +33,9 @@ namespace ExpressionBasis.Samples
         {
             Size = 9.5, Width = 0.74, Height = 1.08, Depth = 0.95,
             Nose = 1.2, Brow = 0.7, Cheekbones = 1.3, Chin = 0.7, Lips = 0.8, JawTaper = 0.30,
-            EyeSpacing = 0.32, EyeHeight = 0.22, EyeHalfWidth = 0.135, EyeOpening = 0.14, EyeRadius = 0.115,
+            EyeSpacing = 0.33, EyeHeight = 0.21, EyeHalfWidth = 0.13, EyeOpening = 0.13, EyeRadius = 0.125,
             MouthHeight = -0.43, MouthHalfWidth = 0.19, NeckRadius = 0.38,
-            Rings = 46, Segments = 80, EyeRings = 10, EyeSegments = 14,
+            Rings = 50, Segments = 84, EyeRings = 10, EyeSegments = 14,
         };
     }
 }

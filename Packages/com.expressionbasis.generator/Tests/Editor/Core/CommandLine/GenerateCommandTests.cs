@@ -54,6 +54,7 @@ namespace ExpressionBasis.Tests.CommandLineTests
                     Assert.That(otherWritten, Is.EqualTo(written));
                     Assert.That(File.Exists(Path.Combine(other, "contact_sheet.png")));
                     Assert.That(error, Does.Not.Contain("markers do not fit"));
+                    Assert.That(error, Does.Not.Contain("warning:"), "a first run shows no warnings");
                 }
                 finally
                 {
