@@ -10,7 +10,7 @@ namespace ExpressionBasis.Samples
     /// separate pieces, upper and lower eyelids that close over them, a nose, parted lips with the
     /// inside of the mouth behind them, a chin and a jaw line; 24 expressions
     /// (<see cref="SampleFaceExpressions"/>); and two other characters to transfer them to (same
-    /// topology, and another tessellation with <see cref="SampleFaceMarkers"/>). About 4,500 vertices.
+    /// topology, and another tessellation with <see cref="SampleFaceMarkers"/>). About 5,000 vertices.
     /// </summary>
     public static class SampleFace
     {
