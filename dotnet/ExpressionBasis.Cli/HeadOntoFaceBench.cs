@@ -46,7 +46,7 @@ namespace ExpressionBasis.Cli
             {
                 SourceNeutral = full.Positions, SourceTriangles = full.Triangles, SourceShapes = shapes, ShapeNames = names,
                 TargetNeutral = target.Positions, TargetTriangles = target.Triangles,
-            }.Through(c), new TransferOptions { Closure = closure ? new ClosureOptions() : null, Locality = locality });
+            }.Through(c), new TransferOptions { Closure = closure ? new ClosureOptions() : null, Locality = locality, Measure = false });
             // Work, not the report's residuals.
             static double Seconds(TransferResult r) => r.Timings.Where(kv => kv.Key != "measure").Sum(kv => kv.Value);
             Once(true, true); // warm-up (JIT)
@@ -71,7 +71,7 @@ namespace ExpressionBasis.Cli
                 }
                 if (label == "neither") { plain = bestSeconds; plainCpu = bestCpu; }
                 output.WriteLine($"{label,-9} transfer {bestSeconds:F3} s = {bestSeconds / plain:F2}x the transfer without closure and locality " +
-                                 $"(processor time {bestCpu:F3} s = {bestCpu / plainCpu:F2}x; the report's measuring included there)");
+                                 $"(processor time {bestCpu:F3} s = {bestCpu / plainCpu:F2}x)");
                 foreach (var kv in best.Timings) output.WriteLine($"    {kv.Key,-22}{kv.Value,8:F3}");
                 if (best.Closure != null)
                 {

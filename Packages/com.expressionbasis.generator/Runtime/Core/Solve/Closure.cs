@@ -98,9 +98,7 @@ namespace ExpressionBasis.Solve
             var search = new ContactSearch(source, input.SourceTriangles, options);
             Parallel.For(0, shapes.Count, parallel, e =>
             {
-                var found = search.Find(shapes[e], sourceDiagonal);
-                if (transferred != null) found.RemoveAll(p => !transferred[p.A] || !transferred[p.B]);
-                pairs[e] = found;
+                pairs[e] = search.Find(shapes[e], sourceDiagonal, transferred);
             });
             closure.Report.Pairs = pairs;
             closure.Report.ConstraintCounts = new int[shapes.Count];

@@ -134,7 +134,9 @@ namespace ExpressionBasis.Solve
             neighbourLists = new Lazy<List<int>[]>(() => ContactPairs.VertexNeighbours(neutral.Length, triangles));
         }
 
-        public List<ContactPair> Find(Vec3[] shape, double diagonal)
+        /// <param name="only">Vertices that may be in a pair (null: all): closure passes the source
+        /// vertices that are transferred, as a pair with any other has no place on the target.</param>
+        public List<ContactPair> Find(Vec3[] shape, double diagonal, bool[] only = null)
         {
             var result = new List<ContactPair>();
             int n = neutral.Length;
@@ -152,6 +154,12 @@ namespace ExpressionBasis.Solve
             double reach = ratio < 1 ? 2 * ratio / (1 - ratio) : double.PositiveInfinity;
             var motion = new double[n];
             var starts = new List<int>();
+            var used = this.used;
+            if (only != null)
+            {
+                used = (bool[])used.Clone();
+                for (int v = 0; v < n; v++) used[v] &= only[v];
+            }
             for (int v = 0; v < n; v++)
             {
                 if (!used[v]) continue;

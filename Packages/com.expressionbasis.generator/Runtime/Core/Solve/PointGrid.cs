@@ -61,16 +61,19 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>Adds to <paramref name="found"/> every point within <paramref name="radius"/>
-        /// (at most the cell size) of p.</summary>
+        /// (at most the cell size) of p: the cells the ball around p overlaps, at most two per
+        /// axis (eight, not the 27 around p's own cell).</summary>
         public void Within(Vec3 p, double radius, List<int> found)
         {
             double r2 = radius * radius;
-            long cx = (long)Math.Floor(p.X * _inverseCell), cy = (long)Math.Floor(p.Y * _inverseCell), cz = (long)Math.Floor(p.Z * _inverseCell);
-            for (long i = -1; i <= 1; i++)
-            for (long j = -1; j <= 1; j++)
-            for (long k = -1; k <= 1; k++)
+            long x0 = (long)Math.Floor((p.X - radius) * _inverseCell), x1 = (long)Math.Floor((p.X + radius) * _inverseCell);
+            long y0 = (long)Math.Floor((p.Y - radius) * _inverseCell), y1 = (long)Math.Floor((p.Y + radius) * _inverseCell);
+            long z0 = (long)Math.Floor((p.Z - radius) * _inverseCell), z1 = (long)Math.Floor((p.Z + radius) * _inverseCell);
+            for (long i = x0; i <= x1; i++)
+            for (long j = y0; j <= y1; j++)
+            for (long k = z0; k <= z1; k++)
             {
-                int b = Bucket(cx + i, cy + j, cz + k);
+                int b = Bucket(i, j, k);
                 for (int q = _start[b], end = _start[b + 1]; q < end; q++)
                 {
                     double dx = _x[q] - p.X, dy = _y[q] - p.Y, dz = _z[q] - p.Z;
