@@ -69,7 +69,10 @@ namespace ExpressionBasis.Gradients
         /// shape)) gives them, operation for operation (so the same bits), in one loop with no
         /// delegate or interface call per triangle. Triangles degenerate in the neutral get R 0 Rᵀ.
         /// </summary>
-        public void AlignedGradients(Vec3[] shape, Mat3 rotation, Mat3[] into)
+        /// <param name="needed">Only these source triangles (null: all); the others' entries of
+        /// <paramref name="into"/> are left as they were. A whole-head template onto a face needs
+        /// the face's third of its triangles only.</param>
+        public void AlignedGradients(Vec3[] shape, Mat3 rotation, Mat3[] into, bool[] needed = null)
         {
             var triangles = Triangles;
             var inverse = InverseNeutralFrame;
@@ -78,6 +81,7 @@ namespace ExpressionBasis.Gradients
             if (into.Length < m) throw new System.ArgumentException($"room for {into.Length} gradients, {m} needed", nameof(into));
             for (int j = 0; j < m; j++)
             {
+                if (needed != null && !needed[j]) continue;
                 int t = 3 * j;
                 var s = SourceGradient.Frame(shape[triangles[t]], shape[triangles[t + 1]], shape[triangles[t + 2]]) * inverse[j];
                 into[j] = rotation * s * transpose;

@@ -127,6 +127,13 @@ namespace ExpressionBasis.Solve
             var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = options.DegreeOfParallelism };
             // Each running body's gradients buffer, reused for the next shape: as many as run at once.
             var gradientBuffers = new WorkerBuffers<Mat3>(frames.InverseNeutralFrame.Length);
+            // The source triangles M reads (all of them for the same topology).
+            bool[] neededSource = null;
+            if (!sameTopology)
+            {
+                neededSource = new bool[frames.InverseNeutralFrame.Length];
+                for (int p = 0; p < map.Count; p++) neededSource[map.Source[p]] = true;
+            }
             Parallel.For(0, shapeCount, parallel, e =>
             {
                 var gradients = gradientBuffers.Rent();
@@ -136,7 +143,7 @@ namespace ExpressionBasis.Solve
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
-                frames.AlignedGradients(shape, align.Rotation, gradients);
+                frames.AlignedGradients(shape, align.Rotation, gradients, neededSource);
                 normal.AccumulateRightHandSide(op, map, weight, s => gradients[s], x, rx, ry, rz);
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
@@ -231,7 +238,7 @@ namespace ExpressionBasis.Solve
                 Parallel.For(0, shapeCount, parallel, e =>
                 {
                     var gradients = gradientBuffers.Rent();
-                    frames.AlignedGradients(shapes[e], align.Rotation, gradients);
+                    frames.AlignedGradients(shapes[e], align.Rotation, gradients, neededSource);
                     result.Statistics[e] = Measure(result.Shapes[e], target, op, map, weight, gradients, projection);
                     gradientBuffers.Return(gradients);
                 });
