@@ -4,6 +4,8 @@ using System.IO;
 using System.Linq;
 using System.Text;
 using System.Text.RegularExpressions;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Landmarks;
 using ExpressionBasis.Meshes;
 using ExpressionBasis.Pipeline;
 using NUnit.Framework;
@@ -13,7 +15,8 @@ namespace ExpressionBasis.Tests.Repository
     /// <summary>
     /// Runs every `expression-basis …` command of the ARKit walkthrough
     /// (Documentation~/walkthrough-arkit.md), in order, on the ICT Face Model, so the page cannot
-    /// rot: each must exit 0 and leave the files it names, and the whole run must give the
+    /// rot: each must exit 0 and leave the files it names, the suggested markers must be a
+    /// marker file with a pair for each of the 68 landmarks, and the whole run must give the
     /// character all 53 ARKit-named expressions.
     /// </summary>
     public class WalkthroughTests
@@ -59,14 +62,32 @@ namespace ExpressionBasis.Tests.Repository
             return words;
         }
 
+        /// <summary>"A few hundred KB at most" for each picture (issue 11), so the page stays light.</summary>
+        const long MaxPictureBytes = 400 * 1024;
+
         [Test]
-        public void ThePageHasTheStepsAndSaysSuggestMarkersOnlyInProse()
+        public void ThePageHasTheStepsInOrderAndAPictureAtEachStep()
         {
-            var commands = Commands(File.ReadAllText(Page));
-            Assert.That(commands.Select(c => Split(c)[1]), Is.EqualTo(new[] { "example-character", "generate", "correspond", "generate", "generate" }));
-            Assert.That(commands.Any(c => c.Contains("suggest-markers")), Is.False, "suggest-markers is described, not run");
-            foreach (var image in Regex.Matches(File.ReadAllText(Page), @"\]\((images/[^)]+)\)").Cast<Match>().Select(m => m.Groups[1].Value))
-                Assert.That(File.Exists(Path.Combine(RepositoryPaths.Package, "Documentation~", image)), image);
+            var page = File.ReadAllText(Page);
+            var commands = Commands(page);
+            Assert.That(commands.Select(c => Split(c)[1]), Is.EqualTo(new[] { "example-character", "landmarks", "suggest-markers", "generate", "generate", "correspond", "generate", "generate" }));
+            foreach (var image in Regex.Matches(page, @"\]\((images/[^)]+)\)").Cast<Match>().Select(m => m.Groups[1].Value))
+            {
+                var file = Path.Combine(RepositoryPaths.Package, "Documentation~", image);
+                Assert.That(File.Exists(file), image);
+                Assert.That(new FileInfo(file).Length, Is.LessThanOrEqualTo(MaxPictureBytes), image + " is small");
+            }
+            // Each numbered step shows a picture, except the one done in other programs, which says why it has none.
+            var steps = Regex.Split(page, @"^## (?=\d+\. )", RegexOptions.Multiline).Skip(1).ToList();
+            Assert.That(steps.Count, Is.EqualTo(7), "seven steps");
+            foreach (var step in steps)
+            {
+                string title = step.Split('\n')[0].Trim();
+                if (title.StartsWith("6. ", StringComparison.Ordinal))
+                    Assert.That(step, Does.Contain("No picture here"), title);
+                else
+                    Assert.That(step, Does.Match(@"!\[[^\]]+\]\(images/"), title + " has a picture");
+            }
         }
 
         [Test]
@@ -90,6 +111,7 @@ namespace ExpressionBasis.Tests.Repository
                         if (new[] { "--out", "--report", "--gltf", "--preview", "--map" }.Contains(args[i]))
                             Assert.That(File.Exists(args[i + 1]) || Directory.Exists(args[i + 1]), $"{line}: {args[i]} {args[i + 1]} exists");
                 }
+                AssertTheSuggestedMarkersFit(mine);
                 var shapes = Directory.GetFiles(Path.Combine(mine, "shapes"), "*.obj");
                 Assert.That(shapes.Length, Is.EqualTo(53), "the 53 ARKit-named expressions");
                 var character = ObjMesh.Read(Path.Combine(mine, "character.obj"));
@@ -98,9 +120,33 @@ namespace ExpressionBasis.Tests.Repository
                 double diagonal = Geometry.Bounds.Diagonal(character.Positions);
                 double Moved(ObjMesh m) => m.Positions.Zip(character.Positions, (a, b) => (a - b).Length).Max();
                 Assert.That(Moved(jaw), Is.GreaterThan(0.03 * diagonal), "jawOpen opens the character's mouth");
+                var jawThroughSuggested = ObjMesh.Read(Path.Combine(mine, "try-suggested", "jawOpen.obj"));
+                Assert.That(Moved(jawThroughSuggested), Is.GreaterThan(0.03 * diagonal), "through the suggested markers too");
                 Assert.That(Moved(blink), Is.GreaterThan(0.005 * diagonal), "eyeBlink_L moves the lid");
                 Assert.That(File.ReadAllText(Path.Combine(mine, "character.gltf")), Does.Contain("\"eyeBlink_L\""));
             }
+        }
+
+        /// <summary>The page's suggest-markers output is a marker file a later command reads: a
+        /// named pair for each of the 68 landmarks, from the landmark's vertex to one of the
+        /// character's; and since the stand-in's markers.json holds the true landmarks, the
+        /// suggestions must lie near them (issue 9's median bound, 1% of the character's diagonal).</summary>
+        static void AssertTheSuggestedMarkersFit(string mine)
+        {
+            var landmarks = LandmarkSet.Read(Path.Combine(mine, "landmarks.json"));
+            var suggested = MarkerSet.Read(Path.Combine(mine, "suggested-markers.json"));
+            var truth = MarkerSet.Read(Path.Combine(mine, "markers.json"));
+            var character = ObjMesh.Read(Path.Combine(mine, "character.obj"));
+            Assert.That(landmarks.Landmarks.Count, Is.EqualTo(68));
+            Assert.That(suggested.Pairs.Count, Is.EqualTo(68), "a suggested pair for each landmark");
+            Assert.That(suggested.Pairs.Select(p => p.Source), Is.EquivalentTo(landmarks.Landmarks.Select(l => l.Vertex)));
+            Assert.That(suggested.Pairs.Select(p => p.Name), Is.EquivalentTo(landmarks.Landmarks.Select(l => l.Name)));
+            Assert.That(suggested.Pairs.All(p => p.Target >= 0 && p.Target < character.Positions.Length), "targets are character vertices");
+            Assert.That(suggested.Pairs.All(p => p.Confidence >= 0 && p.Confidence <= 1), "each has a confidence 0-1");
+            var trueTarget = truth.Pairs.ToDictionary(p => p.Source, p => p.Target);
+            var misses = suggested.Pairs.Select(p => (character.Positions[p.Target] - character.Positions[trueTarget[p.Source]]).Length).OrderBy(d => d).ToList();
+            double diagonal = Geometry.Bounds.Diagonal(character.Positions);
+            Assert.That(misses[misses.Count / 2], Is.LessThan(0.01 * diagonal), "median suggested marker near the true landmark");
         }
     }
 }
