@@ -123,7 +123,14 @@ namespace ExpressionBasis.Tests.Repository
                 var jawThroughSuggested = ObjMesh.Read(Path.Combine(mine, "try-suggested", "jawOpen.obj"));
                 Assert.That(Moved(jawThroughSuggested), Is.GreaterThan(0.03 * diagonal), "through the suggested markers too");
                 Assert.That(Moved(blink), Is.GreaterThan(0.005 * diagonal), "eyeBlink_L moves the lid");
-                Assert.That(File.ReadAllText(Path.Combine(mine, "character.gltf")), Does.Contain("\"eyeBlink_L\""));
+                // What step 6 imports: one morph target per expression, named as the template's files.
+                using (var gltf = System.Text.Json.JsonDocument.Parse(File.ReadAllText(Path.Combine(mine, "character.gltf"))))
+                {
+                    var mesh = gltf.RootElement.GetProperty("meshes")[0];
+                    Assert.That(mesh.GetProperty("primitives")[0].GetProperty("targets").GetArrayLength(), Is.EqualTo(53));
+                    Assert.That(mesh.GetProperty("extras").GetProperty("targetNames").EnumerateArray().Select(n => n.GetString()),
+                        Is.EquivalentTo(shapes.Select(Path.GetFileNameWithoutExtension)));
+                }
             }
         }
 
