@@ -20,6 +20,14 @@ namespace ExpressionBasis.Cli
     /// </summary>
     public static class SuggestBench
     {
+        /// <summary>The 1-minute load average where the system says it (the machine may be shared), else "?".</summary>
+        static string LoadAverage()
+        {
+            try { return File.ReadAllText("/proc/loadavg").Split(' ')[0]; }
+            catch (IOException) { return "?"; }
+            catch (UnauthorizedAccessException) { return "?"; }
+        }
+
         public static int Run(string ict, TextWriter output, TextWriter err)
         {
             if (!File.Exists(Path.Combine(ict, "generic_neutral_mesh.obj")))
@@ -44,14 +52,21 @@ namespace ExpressionBasis.Cli
                 output.WriteLine($"template: the ICT head, {template.VertexCount} vertices; target: a seeded identity's face re-tessellated and subdivided, {target.VertexCount} vertices, metres, Z-up; cores: {Environment.ProcessorCount}");
                 var args = new[] { "suggest-markers", "--source-neutral", files["template.obj"], "--landmarks", files["landmarks.json"],
                                    "--target-neutral", files["target.obj"], "--out", files["markers.json"], "--report", files["report.json"], "--quiet" };
+                var process = System.Diagnostics.Process.GetCurrentProcess();
+                var cpuBefore = process.TotalProcessorTime;
                 var clock = System.Diagnostics.Stopwatch.StartNew();
                 int code = CommandLine.Run(args, TextWriter.Null, err);
                 double seconds = clock.Elapsed.TotalSeconds;
+                process.Refresh();
+                double cpu = (process.TotalProcessorTime - cpuBefore).TotalSeconds;
                 if (code != 0) return code;
                 var report = (Dictionary<string, object>)JsonReader.Parse(File.ReadAllText(files["report.json"]), out _);
-                output.WriteLine($"suggest-markers: {seconds:F2} s (goal < 5 s on 2 cores)");
+                output.WriteLine(FormattableString.Invariant($"suggest-markers: {seconds:F2} s wall, {cpu:F2} s processor (goal < 5 s on 2 cores); load {LoadAverage()}"));
                 foreach (var kv in (Dictionary<string, object>)report["phases"])
                     output.WriteLine(string.Format(CultureInfo.InvariantCulture, "    {0,-20}{1,8:F3}", kv.Key, (double)kv.Value));
+                var rounds = ((List<object>)report["rounds"]).Cast<Dictionary<string, object>>().ToList();
+                output.WriteLine(FormattableString.Invariant($"  fit rounds: {rounds.Count}, ") + string.Join(", ", rounds.Select(r =>
+                    string.Format(CultureInfo.InvariantCulture, "w {0:G3}: {1:F2} s", (double)r["closestPointWeight"], (double)r["seconds"]))));
                 var pose = (Dictionary<string, object>)report["pose"];
                 output.WriteLine(string.Format(CultureInfo.InvariantCulture, "  pose: residual {0:E2}, lead {1:F1}, ambiguous {2}", (double)pose["residual"], (double)pose["lead"], pose["ambiguous"]));
                 var markers = Correspondence.MarkerSet.Read(files["markers.json"]);

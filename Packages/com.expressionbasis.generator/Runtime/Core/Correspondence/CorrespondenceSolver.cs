@@ -32,7 +32,7 @@ namespace ExpressionBasis.Correspondence
         public static Result Deform(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
                                     MarkerSet markers, CorrespondenceOptions options = null,
                                     Action<CorrespondenceRound> progress = null, CancellationToken cancel = default,
-                                    bool[] use = null)
+                                    bool[] use = null, TriangleTree targetTree = null)
         {
             options ??= new CorrespondenceOptions();
             var result = new Result();
@@ -81,13 +81,16 @@ namespace ExpressionBasis.Correspondence
             var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = Environment.ProcessorCount };
 
             double edge = MeanEdgeLength(target, targetTriangles);
-            var targetTree = new TriangleTree(target, targetTriangles);
+            targetTree ??= new TriangleTree(target, targetTriangles); // a caller that has one passes it: building it is a large part of a small fit
             var pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
             var deformed = (Vec3[])aligned.Clone();
             for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
             var x = new Vec3[unknowns]; // each round's solution: vertices, then fourth vertices
 
-            var weights = new[] { 0.0 }.Concat(options.ClosestPointWeights).ToArray();
+            // The first round has no closest points. With no marker held, its minimiser is the aligned
+            // source itself (every gradient the identity, every vertex at rest: each energy zero), which
+            // `deformed` already is, so it is skipped: a whole factorisation and solve saved.
+            var weights = (options.HoldMarkers ? new[] { 0.0 } : new double[0]).Concat(options.ClosestPointWeights).ToArray();
             double maxDistance = options.MaxDistance * targetDiagonal;
             foreach (var wc in weights)
             {

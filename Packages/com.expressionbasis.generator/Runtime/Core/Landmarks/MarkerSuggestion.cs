@@ -55,7 +55,7 @@ namespace ExpressionBasis.Landmarks
         /// <summary>The fit's options: the correspondence solve's, markers not held.</summary>
         public static CorrespondenceOptions FitOptions() => new CorrespondenceOptions
         {
-            Align = false, HoldMarkers = false, RestWeight = RestWeight, 
+            Align = false, HoldMarkers = false, RestWeight = RestWeight,
             ClosestPointWeights = ClosestPointWeights,
         };
 
@@ -80,7 +80,9 @@ namespace ExpressionBasis.Landmarks
             var pieces = new TargetPieceVote(source.Length, sourceTriangles, target.Length, targetTriangles, provisional);
             var options = FitOptions();
             var use = MeshCorrespondence.MarkedTriangles(posed, sourceTriangles, provisional);
-            var fit = CorrespondenceSolver.Deform(posed, sourceTriangles, target, targetTriangles, provisional, options, null, cancel, use);
+            var near = FitRegion.NearTarget(posed, sourceTriangles, tree, options.MaxDistance * Bounds.Diagonal(target));
+            for (int t = 0; t < use.Length; t++) use[t] &= near[t];
+            var fit = CorrespondenceSolver.Deform(posed, sourceTriangles, target, targetTriangles, provisional, options, null, cancel, use, tree);
             result.Fitted = fit.Deformed;
             result.Rounds.AddRange(fit.Rounds);
             Phase("non-rigid fit");

@@ -45,7 +45,13 @@ namespace ExpressionBasis.Landmarks
         public const double TieMargin = 1.15;
         /// <summary>A symmetry lead under this factor leaves a tie undecided: the pose is ambiguous.</summary>
         public const double SymmetryMargin = 1.25;
-        const int CoarseSamples = 200, CoarseRounds = 10, FineSamples = 800, FineRounds = 25, Finalists = 4;
+        /// <summary>The search's effort, in closest-point queries: every start gets a few rounds on a
+        /// small sample (most starts are plainly wrong after that), the few best distinct ones more
+        /// rounds on a larger one (to rank them), and only the chosen pose the most samples (to
+        /// settle it; the non-rigid fit refines it anyway). About 20,000 + 3 × 6,000 + at most 30,000 queries
+        /// in all, where one ICP at full resolution from each start would be millions.</summary>
+        const int CoarseSamples = 150, CoarseRounds = 6, FineSamples = 500, FineRounds = 12, Finalists = 3,
+                  WinnerSamples = 1500, WinnerRounds = 20;
 
         public static PoseResult Find(Vec3[] source, int[] sourceTriangles, Vec3[] target, TriangleTree targetTree, LandmarkSet landmarks)
         {
@@ -53,6 +59,7 @@ namespace ExpressionBasis.Landmarks
             var onSurface = Used(source.Length, sourceTriangles, normals);
             var coarse = Samples(source, normals, onSurface, CoarseSamples);
             var fine = Samples(source, normals, onSurface, FineSamples);
+            var winner = Samples(source, normals, onSurface, WinnerSamples);
             double sourceDiagonal = Bounds.Diagonal(fine.points);
             double targetDiagonal = Bounds.Diagonal(target);
             var sourceCentre = Centroid(fine.points);
@@ -103,8 +110,9 @@ namespace ExpressionBasis.Landmarks
             else result.Ambiguous = tied.Count > 1;
             result.Candidates.Add(best);
             result.Candidates.AddRange(distinct.Where(c => c != best));
-            result.Transform = best.Transform;
-            result.Residual = best.Residual;
+            var settled = ScaledIcp.Run(winner.points, winner.normals, sourceDiagonal, targetTree, best.Transform, WinnerRounds);
+            result.Transform = settled.Transform;
+            result.Residual = best.Residual; // at the finalists' sample size, so that the lead compares like with like
             result.Lead = result.Candidates.Count > 1 ? result.Candidates[1].Residual / Math.Max(best.Residual, double.Epsilon) : double.PositiveInfinity;
             return result;
         }

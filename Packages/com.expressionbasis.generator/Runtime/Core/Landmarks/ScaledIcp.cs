@@ -14,6 +14,7 @@ namespace ExpressionBasis.Landmarks
     public static class ScaledIcp
     {
         public const double TrimFactor = 2.5;
+        static readonly System.Threading.Tasks.ParallelOptions Parallel = new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount };
 
         public sealed class Result
         {
@@ -36,13 +37,15 @@ namespace ExpressionBasis.Landmarks
             int done = 0;
             for (int round = 0; round <= rounds; round++)
             {
-                for (int i = 0; i < n; i++)
+                var current = transform;
+                // The queries in parallel (each writes only its own sample); the pose search runs several of these at once too.
+                System.Threading.Tasks.Parallel.For(0, n, Parallel, i =>
                 {
-                    var hit = target.Closest(transform.Apply(samples[i]), transform.Rotation * normals[i]);
+                    var hit = target.Closest(current.Apply(samples[i]), current.Rotation * normals[i]);
                     found[i] = hit.Found;
                     closest[i] = hit.Point;
                     distance[i] = hit.Found ? hit.Distance : double.PositiveInfinity;
-                }
+                });
                 double median = Median(distance);
                 residual = median / (transform.Scale * sampleDiagonal);
                 if (round == rounds || !(median < double.PositiveInfinity)) break;
