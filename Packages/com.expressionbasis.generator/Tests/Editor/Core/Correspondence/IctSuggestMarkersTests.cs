@@ -55,10 +55,16 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(ours, Is.LessThan(TransferRatioBound * truth), "transfer through the suggested markers");
         }
 
-        /// <summary>The identity mix's transfer bound is not met yet (measured 2.7× the true
-        /// landmarks' error with no clicks: the jaw-line and brow landmarks, on smooth surface,
-        /// land about one target edge from the true vertex); its marker bounds are checked by
-        /// <see cref="WithNoClicks"/>(\"identity\", false).</summary>
+        /// <summary>The identity mix's transfer bound is not met yet: 2.8× the true landmarks' error
+        /// with no clicks (0.605% vs 0.213%), 2.7-3× with five. Measured cause: the surface ICP's
+        /// scale is 2.3% above the similarity of the true landmarks on this identity and the fit keeps
+        /// that size along the surface, so the jaw-line and brow landmarks land about one target edge
+        /// outwards (on the surface: normal offsets under a quarter edge, so neither the fitted
+        /// surface point nor another snapping would help). Fitted from the true 68 landmarks'
+        /// similarity instead, the transfer is 1.44× (from the true nose, eye and lip landmarks'
+        /// 1.85×; re-posing from the fitted features, 2.3-2.8×); with only the jaw markers replaced by
+        /// the true ones 1.31×; dropping the jaw (2.7×) or jaw and brows (2.5×) does not help. Its
+        /// marker bounds are checked by <see cref="WithNoClicks"/>(\"identity\", false).</summary>
         const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 2.7-3× the true landmarks' error, above the 1.25× bound";
 
         [TestCase("face", true)]
