@@ -48,10 +48,10 @@ namespace ExpressionBasis.Landmarks
         /// <summary>The search's effort, in closest-point queries: every start gets a few rounds on a
         /// small sample (most starts are plainly wrong after that), the few best distinct ones more
         /// rounds on a larger one (to rank them), and only the chosen pose the most samples (to
-        /// settle it; the non-rigid fit refines it anyway). About 20,000 + 3 × 6,000 + at most 30,000 queries
+        /// settle it; the non-rigid fit refines it anyway). About 25,000 + 3 × 6,000 + at most 10,000 queries
         /// in all, where one ICP at full resolution from each start would be millions.</summary>
         const int CoarseSamples = 150, CoarseRounds = 6, FineSamples = 500, FineRounds = 12, Finalists = 3,
-                  WinnerSamples = 1500, WinnerRounds = 20;
+                  WinnerSamples = 1000, WinnerRounds = 10;
 
         public static PoseResult Find(Vec3[] source, int[] sourceTriangles, Vec3[] target, TriangleTree targetTree, LandmarkSet landmarks)
         {
