@@ -98,6 +98,9 @@ every marker's figures and the time of each phase.";
             if (result.Pose.Ambiguous)
                 err.WriteLine("warning: the pose is ambiguous: another pose fits about as well " +
                               $"({Percent(result.Pose.Candidates[1].Residual)} against {Percent(result.Pose.Residual)}); check the suggestion, or click 3 to 10 pairs and pass them with --markers");
+            if (result.Dropped.Count > 0)
+                err.WriteLine($"warning: {result.Dropped.Count} landmark(s) left out, each on a target vertex a more confident one took " +
+                              $"(the target is coarser than the landmarks there): {string.Join(", ", result.Dropped.Select(m => m.Name))}");
             log.WriteLine("least confident first (check these):");
             foreach (var m in result.Markers.OrderBy(m => m.Confidence))
                 log.WriteLine(FormattableString.Invariant($"  {m.Confidence:F2}  {m.Name,-24} source {m.Source,6} → target {m.Target,6}") +

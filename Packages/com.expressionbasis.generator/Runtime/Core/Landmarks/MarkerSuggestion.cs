@@ -26,6 +26,8 @@ namespace ExpressionBasis.Landmarks
         public PoseResult Pose { get; set; }
         /// <summary>In the landmarks' order.</summary>
         public List<SuggestedMarker> Markers { get; } = new List<SuggestedMarker>();
+        /// <summary>Landmarks left out because a more confident one took the same target vertex.</summary>
+        public List<SuggestedMarker> Dropped { get; } = new List<SuggestedMarker>();
         /// <summary>The template after the non-rigid fit, in the target's frame.</summary>
         public Vec3[] Fitted { get; set; }
         public List<CorrespondenceRound> Rounds { get; } = new List<CorrespondenceRound>();
@@ -100,8 +102,29 @@ namespace ExpressionBasis.Landmarks
                 var t = finder.Find(fit.Deformed[l.Vertex], normals[l.Vertex], pieces.TargetTrianglePiece, pieces.AllowedFor(l.Vertex));
                 result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = t.Vertex, Confidence = t.Confidence, FitDistance = t.FitDistance, Gap = t.Gap });
             }
+            DropSharedTargets(result);
             Phase("landmark targets");
             return result;
+        }
+
+        /// <summary>
+        /// A target vertex is marked once (the marker file's rule): where two landmarks land on the
+        /// same target vertex (two landmarks closer together than the target's edges, as a
+        /// coarse target gives), the more confident keeps it (a clicked pair first) and the other
+        /// is left out, named in <see cref="SuggestionResult.Dropped"/>.
+        /// </summary>
+        static void DropSharedTargets(SuggestionResult result)
+        {
+            var owner = new Dictionary<int, SuggestedMarker>();
+            foreach (var m in result.Markers)
+            {
+                if (!owner.TryGetValue(m.Target, out var other)) { owner[m.Target] = m; continue; }
+                bool better = m.Clicked && !other.Clicked || m.Clicked == other.Clicked && m.Confidence > other.Confidence;
+                if (better) owner[m.Target] = m;
+            }
+            foreach (var m in result.Markers)
+                if (owner[m.Target] != m) result.Dropped.Add(m);
+            result.Markers.RemoveAll(m => owner[m.Target] != m);
         }
 
         /// <summary>The pose from 3 to 10 clicked pairs (the similarity fitted to them).</summary>

@@ -36,6 +36,28 @@ namespace ExpressionBasis.Tests.Correspondence
         }
 
         [Test]
+        public void TwoLandmarksOnOneTargetVertexKeepTheMoreConfidentAndTheFileReadsBack()
+        {
+            // Two names on one template vertex (as two landmarks closer than the target's edges
+            // end up): they land on one target vertex, which a marker file may name only once.
+            var source = Procedural.SourceNeutral();
+            var other = Samples.SampleHead.Neutral(Procedural.OtherTessellation, "other");
+            var target = other.Positions.Select(Frame).ToArray();
+            var truth = Procedural.OtherTessellationMarkers();
+            var landmarks = new LandmarkSet(truth.Pairs.Select((p, i) => new Landmark("point " + i, p.Source)));
+            foreach (int i in new[] { 3, 17, 30 }) landmarks.Landmarks.Add(new Landmark("again " + i, truth.Pairs[i].Source));
+            var s = MarkerSuggestion.Run(source.Positions, source.Triangles, landmarks, target, other.Triangles);
+            TestContext.WriteLine($"{landmarks.Landmarks.Count} landmarks: {s.Markers.Count} markers, {s.Dropped.Count} left out");
+            Assert.That(s.Dropped.Select(m => m.Name), Is.EquivalentTo(new[] { "again 3", "again 17", "again 30" }));
+            Assert.That(s.Markers.Count + s.Dropped.Count, Is.EqualTo(landmarks.Landmarks.Count));
+            Assert.That(s.Markers.Select(m => m.Target).Distinct().Count(), Is.EqualTo(s.Markers.Count));
+            foreach (var d in s.Dropped)
+                Assert.That(s.Markers.Single(m => m.Target == d.Target).Confidence, Is.GreaterThanOrEqualTo(d.Confidence));
+            var back = MarkerSet.Parse(s.ToMarkerSet().ToJson(), "suggested.json");
+            Assert.That(back.Pairs.Count, Is.EqualTo(s.Markers.Count));
+        }
+
+        [Test]
         public void ThreeClickedPairsSetThePoseAndAreKept()
         {
             var source = Procedural.SourceNeutral();
