@@ -211,6 +211,28 @@ commands:
             otherOptions.SourceShapes.Add(Path.Combine(input, SampleFiles.SourceExpressions));
             code = Generate(otherOptions, output, err, cancel);
             output.WriteLine($"other topology (with markers): contact sheet {otherOptions.PreviewPath}");
+            if (code != ExitCode.Success) return code;
+            // And with markers the tool suggests from the template's landmarks (no clicks).
+            var suggested = Path.Combine(root, "other_topology_suggested");
+            var suggestedMarkers = Path.Combine(suggested, "suggested_markers.json");
+            code = SuggestMarkersCommand.Run(new[]
+            {
+                "--source-neutral", options.SourceNeutral, "--landmarks", Path.Combine(input, SampleFiles.SourceLandmarks),
+                "--target-neutral", otherOptions.TargetNeutral, "--out", suggestedMarkers, "--quiet",
+            }, output, err, cancel);
+            if (code != ExitCode.Success) return code;
+            var suggestedOptions = new GenerateOptions
+            {
+                SourceNeutral = options.SourceNeutral,
+                TargetNeutral = otherOptions.TargetNeutral,
+                MarkersPath = suggestedMarkers,
+                OutputFolder = Path.Combine(suggested, "output"),
+                ReportPath = Path.Combine(suggested, "report.json"),
+                PreviewPath = Path.Combine(suggested, "contact_sheet.png"),
+            };
+            suggestedOptions.SourceShapes.Add(Path.Combine(input, SampleFiles.SourceExpressions));
+            code = Generate(suggestedOptions, output, err, cancel);
+            output.WriteLine($"other topology (suggested markers {suggestedMarkers}): contact sheet {suggestedOptions.PreviewPath}");
             return code;
         }
 

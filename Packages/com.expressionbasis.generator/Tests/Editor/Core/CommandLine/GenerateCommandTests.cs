@@ -53,6 +53,22 @@ namespace ExpressionBasis.Tests.CommandLineTests
                     var otherWritten = Directory.GetFiles(Path.Combine(other, "output"), "*.obj").Select(Path.GetFileNameWithoutExtension).OrderBy(n => n).ToArray();
                     Assert.That(otherWritten, Is.EqualTo(written));
                     Assert.That(File.Exists(Path.Combine(other, "contact_sheet.png")));
+                    // And through markers suggested from the template's landmarks, with no clicks:
+                    // close to the transfer through the sample's own markers.
+                    var suggested = Path.Combine(temp.Path, "expression-basis-sample", "other_topology_suggested");
+                    var markers = ExpressionBasis.Correspondence.MarkerSet.Read(Path.Combine(suggested, "suggested_markers.json"));
+                    Assert.That(markers.Pairs.Count, Is.GreaterThanOrEqualTo(20));
+                    Assert.That(File.Exists(Path.Combine(suggested, "contact_sheet.png")));
+                    double sum = 0;
+                    foreach (var name in written)
+                    {
+                        var a = ObjMesh.Read(Path.Combine(other, "output", name + ".obj")).Positions;
+                        var b = ObjMesh.Read(Path.Combine(suggested, "output", name + ".obj")).Positions;
+                        double largest = a.Select((p, v) => (p - otherTarget.Positions[v]).Length).Max();
+                        sum += a.Select((p, v) => (p - b[v]).Length).Average() / largest;
+                    }
+                    TestContext.WriteLine($"suggested against the sample's markers: mean difference {100 * sum / written.Length:F2}% of each shape's largest displacement");
+                    Assert.That(sum / written.Length, Is.LessThan(0.03));
                     Assert.That(error, Does.Not.Contain("markers do not fit"));
                     Assert.That(error, Does.Not.Contain("warning:"), "a first run shows no warnings");
                 }
