@@ -33,6 +33,7 @@ cp "$m/suggested-markers.png" "$images/walkthrough-suggested-markers.png"
 cp "$m/try.png" "$images/walkthrough-try-markers.png"
 cp "$m/try-suggested.png" "$images/walkthrough-try-suggested.png"
 cp "$m/check.png" "$images/walkthrough-check.png"
+cp "$m/gltf-preview.png" "$images/walkthrough-gltf-preview.png"
 # The template's row: the upper 318 of check.png's 584 rows (its title, labels and template tiles).
 convert "$m/check.png" -crop 2222x318+0+0 +repage -resize 60% -strip "$images/walkthrough-template.png"
 convert "$m/contact_sheet.png" -resize 22% -strip "$images/walkthrough-contact-sheet.png"

@@ -14,6 +14,16 @@ namespace ExpressionBasis.Cli
         /// ends without it.</summary>
         static readonly TimeSpan GracePeriod = TimeSpan.FromSeconds(3);
 
+        /// <summary>The program's commands: those of <see cref="CommandLine"/> (shared with Unity's
+        /// batch mode) and the two only this program has, `bench` and `gltf-preview`.</summary>
+        public static int Run(string[] args, System.IO.TextWriter output, System.IO.TextWriter err, CancellationToken cancel = default)
+        {
+            var rest = args.Length > 0 ? new ArraySegment<string>(args, 1, args.Length - 1) : new ArraySegment<string>(args);
+            if (args.Length > 0 && args[0] == "bench") return Bench.Run(rest, output, err);
+            if (args.Length > 0 && args[0] == "gltf-preview") return GltfPreview.Run(rest, output, err);
+            return CommandLine.Run(args, output, err, cancel);
+        }
+
         public static int Main(string[] args)
         {
             using var cancel = new CancellationTokenSource();
@@ -38,9 +48,7 @@ namespace ExpressionBasis.Cli
             }
             using var sigint = PosixSignalRegistration.Create(PosixSignal.SIGINT, c => OnSignal(c, ExitCode.Cancelled));
             using var sigterm = PosixSignalRegistration.Create(PosixSignal.SIGTERM, c => OnSignal(c, ExitCode.Terminated));
-            int result = args.Length > 0 && args[0] == "bench"
-                ? Bench.Run(new ArraySegment<string>(args, 1, args.Length - 1), Console.Out, Console.Error)
-                : CommandLine.Run(args, Console.Out, Console.Error, cancel.Token);
+            int result = Run(args, Console.Out, Console.Error, cancel.Token);
             int signal = Volatile.Read(ref signalled);
             return signal != 0 ? signal : result;
         }

@@ -70,23 +70,20 @@ namespace ExpressionBasis.Tests.Repository
         {
             var page = File.ReadAllText(Page);
             var commands = Commands(page);
-            Assert.That(commands.Select(c => Split(c)[1]), Is.EqualTo(new[] { "example-character", "landmarks", "suggest-markers", "generate", "generate", "correspond", "generate", "generate" }));
+            Assert.That(commands.Select(c => Split(c)[1]), Is.EqualTo(new[] { "example-character", "landmarks", "suggest-markers", "generate", "generate", "correspond", "generate", "generate", "gltf-preview" }));
             foreach (var image in Regex.Matches(page, @"\]\((images/[^)]+)\)").Cast<Match>().Select(m => m.Groups[1].Value))
             {
                 var file = Path.Combine(RepositoryPaths.Package, "Documentation~", image);
                 Assert.That(File.Exists(file), image);
                 Assert.That(new FileInfo(file).Length, Is.LessThanOrEqualTo(MaxPictureBytes), image + " is small");
             }
-            // Each numbered step shows a picture, except the one done in other programs, which says why it has none.
+            // Each numbered step shows a picture (step 6's is the glTF as an independent reader reads it).
             var steps = Regex.Split(page, @"^## (?=\d+\. )", RegexOptions.Multiline).Skip(1).ToList();
             Assert.That(steps.Count, Is.EqualTo(7), "seven steps");
             foreach (var step in steps)
             {
                 string title = step.Split('\n')[0].Trim();
-                if (title.StartsWith("6. ", StringComparison.Ordinal))
-                    Assert.That(step, Does.Contain("No picture here"), title);
-                else
-                    Assert.That(step, Does.Match(@"!\[[^\]]+\]\(images/"), title + " has a picture");
+                Assert.That(step, Does.Match(@"!\[[^\]]+\]\(images/"), title + " has a picture");
             }
         }
 
@@ -104,7 +101,7 @@ namespace ExpressionBasis.Tests.Repository
                         .Replace("my-character", mine)).ToArray();
                     var output = new StringWriter();
                     var error = new StringWriter();
-                    int code = CommandLine.Run(args, output, error);
+                    int code = global::ExpressionBasis.Cli.Program.Run(args, output, error);
                     Assert.That(code, Is.EqualTo(ExitCode.Success), line + "\n" + error);
                     Assert.That(error.ToString(), Does.Not.Contain("error:"), line);
                     for (int i = 0; i + 1 < args.Length; i++)
