@@ -28,7 +28,7 @@ for f in "$ict"/*.obj; do
   case "$n" in generic_neutral_mesh|identity0[0-9][0-9]) continue ;; esac
   shapes+=("$f")
 done
-out="$(mktemp -d /tmp/time-generate.XXXXXX)"
+out="$(mktemp -d -t time-generate.XXXXXX)"
 trap 'rm -rf "$out"' EXIT
 echo "program: $program"
 echo "job: ${#shapes[@]} expressions of generic_neutral_mesh onto identity003.obj"

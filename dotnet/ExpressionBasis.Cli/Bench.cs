@@ -94,19 +94,15 @@ locality off, each alone and both.
 
         static GenerateOptions IctOptions(string ict, string temp, TextWriter err)
         {
-            if (!File.Exists(Path.Combine(ict, "generic_neutral_mesh.obj")))
-                throw new UsageException($"{ict}: no generic_neutral_mesh.obj: not the ICT Face Model folder");
-            var exclude = new HashSet<string>(StringComparer.Ordinal) { "generic_neutral_mesh" };
-            for (int i = 0; i < 10; i++) exclude.Add($"identity{i:000}");
-            var shapes = Directory.GetFiles(ict, "*.obj").Where(f => !exclude.Contains(Path.GetFileNameWithoutExtension(f)))
-                                  .OrderBy(f => f, StringComparer.Ordinal).ToList();
+            IctFolder.Neutral(ict);
+            var shapes = IctFolder.ExpressionFiles(ict);
             err.WriteLine($"ICT: building the seeded identity target (weights {string.Join(", ", IctTarget.Weights(10).Select(w => w.ToString("F3", System.Globalization.CultureInfo.InvariantCulture)))})");
             var target = IctTarget.Build(ict);
             var targetPath = Path.Combine(temp, "ict_target_neutral.obj");
             AtomicFile.WriteAllText(targetPath, MeshToString.Write(target, target.Positions));
             var o = new GenerateOptions
             {
-                SourceNeutral = Path.Combine(ict, "generic_neutral_mesh.obj"),
+                SourceNeutral = IctFolder.Neutral(ict),
                 TargetNeutral = targetPath,
                 OutputFolder = Path.Combine(temp, "out"),
             };

@@ -18,15 +18,9 @@ namespace ExpressionBasis.Cli
     {
         public static int Run(string ict, TextWriter output, TextWriter err)
         {
-            if (!File.Exists(Path.Combine(ict, "generic_neutral_mesh.obj")))
-                throw new UsageException($"{ict}: no generic_neutral_mesh.obj: not the ICT Face Model folder");
-            var full = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var full = ObjMesh.Read(IctFolder.Neutral(ict), keepLayout: false);
             var face = IctFace.Extract(full, "face");
-            var files = Directory.GetFiles(ict, "*.obj").Where(f =>
-            {
-                var n = Path.GetFileNameWithoutExtension(f);
-                return n != "generic_neutral_mesh" && !n.StartsWith("identity", StringComparison.Ordinal);
-            }).OrderBy(f => f, StringComparer.Ordinal).ToList();
+            var files = IctFolder.ExpressionFiles(ict);
             var shapes = files.Select(f => IctFace.ExtractPositions(ObjMesh.Read(f, keepLayout: false).Positions)).ToList();
             var identityFace = IctFace.ExtractPositions(IctTarget.Build(ict).Positions);
             var sameTopology = face.WithPositions(identityFace);

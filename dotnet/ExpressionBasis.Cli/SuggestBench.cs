@@ -30,9 +30,7 @@ namespace ExpressionBasis.Cli
 
         public static int Run(string ict, TextWriter output, TextWriter err)
         {
-            if (!File.Exists(Path.Combine(ict, "generic_neutral_mesh.obj")))
-                throw new UsageException($"{ict}: no generic_neutral_mesh.obj: not the ICT Face Model folder");
-            var template = ObjMesh.Read(Path.Combine(ict, "generic_neutral_mesh.obj"), keepLayout: false);
+            var template = ObjMesh.Read(IctFolder.Neutral(ict), keepLayout: false);
             var person = IctFace.Extract(IctTarget.Build(ict), "person");
             var retessellated = IctFace.Retessellate(person, 7, out var permutation);
             var sub = new MidpointSubdivision(retessellated.VertexCount, retessellated.Triangles);

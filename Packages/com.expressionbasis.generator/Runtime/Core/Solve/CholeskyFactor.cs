@@ -137,37 +137,8 @@ namespace ExpressionBasis.Solve
         /// </summary>
         public void SolveBlock(double[] block, int width)
         {
-            if (width == 4) { SolveBlock4(block); return; }
-            int n = Size;
-            var lp = _symbolic.LColumns;
-            var li = _rows;
-            var lx = _values;
-            // L y = b, column by column.
-            for (int j = 0; j < n; j++)
-            {
-                int p0 = lp[j], p1 = lp[j + 1], bj = j * width;
-                double d = lx[p0];
-                for (int r = 0; r < width; r++) block[bj + r] /= d;
-                for (int p = p0 + 1; p < p1; p++)
-                {
-                    int bi = li[p] * width;
-                    double l = lx[p];
-                    for (int r = 0; r < width; r++) block[bi + r] -= l * block[bj + r];
-                }
-            }
-            // Lᵀ x = y, from the last row up.
-            for (int j = n - 1; j >= 0; j--)
-            {
-                int p0 = lp[j], p1 = lp[j + 1], bj = j * width;
-                for (int p = p0 + 1; p < p1; p++)
-                {
-                    int bi = li[p] * width;
-                    double l = lx[p];
-                    for (int r = 0; r < width; r++) block[bj + r] -= l * block[bi + r];
-                }
-                double d = lx[p0];
-                for (int r = 0; r < width; r++) block[bj + r] /= d;
-            }
+            ForwardBlock(block, width);
+            BackwardBlock(block, width);
         }
 
         /// <summary>The first half of <see cref="SolveBlock"/>: y = L⁻¹ b.</summary>
@@ -259,7 +230,8 @@ namespace ExpressionBasis.Solve
             for (int i = 0; i < column.Length; i++) block[i * width + slot] = column[i];
         }
 
-        /// <summary><see cref="ForwardBlock"/> for four right-hand sides, unrolled as <see cref="SolveBlock4"/>.</summary>
+        /// <summary><see cref="ForwardBlock"/> for four right-hand sides, unrolled: the block used
+        /// for most columns, written out so that a weaker JIT (Mono) keeps the four sums in registers.</summary>
         void ForwardBlock4(double[] b)
         {
             int n = Size;
@@ -291,48 +263,6 @@ namespace ExpressionBasis.Solve
             var li = _rows;
             var lx = _values;
             for (int j = Size - 1; j >= 0; j--)
-            {
-                int p0 = lp[j], p1 = lp[j + 1], bj = 4 * j;
-                double x0 = b[bj], x1 = b[bj + 1], x2 = b[bj + 2], x3 = b[bj + 3];
-                for (int p = p0 + 1; p < p1; p++)
-                {
-                    int bi = 4 * li[p];
-                    double l = lx[p];
-                    x0 -= l * b[bi];
-                    x1 -= l * b[bi + 1];
-                    x2 -= l * b[bi + 2];
-                    x3 -= l * b[bi + 3];
-                }
-                double d = lx[p0];
-                b[bj] = x0 / d; b[bj + 1] = x1 / d; b[bj + 2] = x2 / d; b[bj + 3] = x3 / d;
-            }
-        }
-
-        /// <summary>The same for four right-hand sides, unrolled: the block used for most columns,
-        /// written out so that a weaker JIT (Mono) keeps the four sums in registers.</summary>
-        void SolveBlock4(double[] b)
-        {
-            int n = Size;
-            var lp = _symbolic.LColumns;
-            var li = _rows;
-            var lx = _values;
-            for (int j = 0; j < n; j++)
-            {
-                int p0 = lp[j], p1 = lp[j + 1], bj = 4 * j;
-                double d = lx[p0];
-                double x0 = b[bj] / d, x1 = b[bj + 1] / d, x2 = b[bj + 2] / d, x3 = b[bj + 3] / d;
-                b[bj] = x0; b[bj + 1] = x1; b[bj + 2] = x2; b[bj + 3] = x3;
-                for (int p = p0 + 1; p < p1; p++)
-                {
-                    int bi = 4 * li[p];
-                    double l = lx[p];
-                    b[bi] -= l * x0;
-                    b[bi + 1] -= l * x1;
-                    b[bi + 2] -= l * x2;
-                    b[bi + 3] -= l * x3;
-                }
-            }
-            for (int j = n - 1; j >= 0; j--)
             {
                 int p0 = lp[j], p1 = lp[j + 1], bj = 4 * j;
                 double x0 = b[bj], x1 = b[bj + 1], x2 = b[bj + 2], x3 = b[bj + 3];
