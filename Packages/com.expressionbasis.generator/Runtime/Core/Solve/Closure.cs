@@ -95,11 +95,12 @@ namespace ExpressionBasis.Solve
             // anything on the target: a left-out piece (teeth, eyeballs, lashes without markers) has
             // no place there, and its contacts mapped to the nearest target surface would pull the face.
             var transferred = TransferredSourceVertices(input);
-            var search = new ContactSearch(source, input.SourceTriangles, options);
-            Parallel.For(0, shapes.Count, parallel, e =>
+            var search = new ContactSearch(source, input.SourceTriangles, options, transferred);
+            Parallel.For(0, shapes.Count, parallel, search.NewWorker, (e, _, worker) =>
             {
-                pairs[e] = search.Find(shapes[e], sourceDiagonal, transferred);
-            });
+                pairs[e] = search.Find(shapes[e], sourceDiagonal, worker);
+                return worker;
+            }, _ => { });
             closure.Report.Pairs = pairs;
             closure.Report.ConstraintCounts = new int[shapes.Count];
 
