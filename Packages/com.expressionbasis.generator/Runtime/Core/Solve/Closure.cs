@@ -37,8 +37,8 @@ namespace ExpressionBasis.Solve
     /// <summary>
     /// Closure (issue 8): what meets on the template meets on the target. For each shape the
     /// source contact pairs (a, b) (<see cref="ContactPairs"/>) are mapped to the target — each
-    /// source vertex to the target surface point nearest to it on the fitted source
-    /// (<see cref="TransferInput.DeformedSource"/>; with the same topology, the vertex itself), a
+    /// source vertex to the target surface point nearest to it on the fitted source, near where
+    /// M puts it (<see cref="ContactTargets"/>; with the same topology, the vertex itself), a
     /// barycentric combination of three target vertices — and the transfer is solved with the
     /// linear equality constraints p_a(x) − p_b(x) = d, d the template's residual gap in the
     /// shape scaled by the ratio of the target's neutral gap to the source's. Lagrange
@@ -105,35 +105,11 @@ namespace ExpressionBasis.Solve
             closure.Report.ConstraintCounts = new int[shapes.Count];
 
             // Each source vertex of a pair: a point on the target.
-            bool sameTopology = input.Map == null;
-            TriangleTree tree = null;
-            Vec3[] fitted = null, fittedNormal = null;
-            var point = new Dictionary<int, (int[] v, double[] w)>();
-            (int[] v, double[] w) TargetPoint(int s)
-            {
-                if (point.TryGetValue(s, out var known)) return known;
-                (int[] v, double[] w) r;
-                if (sameTopology) r = (new[] { s }, new[] { 1.0 });
-                else
-                {
-                    if (tree == null)
-                    {
-                        tree = new TriangleTree(input.TargetNeutral, input.TargetTriangles, usedTargetTriangle);
-                        fitted = input.DeformedSource ?? align.Apply(source);
-                        fittedNormal = MeshAdjacency.VertexNormals(fitted, input.SourceTriangles);
-                    }
-                    var hit = tree.Closest(fitted[s], fittedNormal[s]);
-                    if (!hit.Found) hit = tree.Closest(fitted[s], Vec3.Zero);
-                    if (!hit.Found) r = (null, null);
-                    else
-                    {
-                        var t = input.TargetTriangles;
-                        r = (new[] { t[3 * hit.Triangle], t[3 * hit.Triangle + 1], t[3 * hit.Triangle + 2] }, new[] { hit.U, hit.V, hit.W });
-                    }
-                }
-                point[s] = r;
-                return r;
-            }
+            var pairVertices = new HashSet<int>();
+            foreach (var list in pairs)
+                foreach (var p in list) { pairVertices.Add(p.A); pairVertices.Add(p.B); }
+            var point = ContactTargets.Find(input, align, usedTargetTriangle, pairVertices);
+            (int[] v, double[] w) TargetPoint(int s) => point[s];
 
             var rowOf = new Dictionary<(int, int), int>();
             var target = input.TargetNeutral;
@@ -313,7 +289,8 @@ namespace ExpressionBasis.Solve
             Parallel.For(0, shapes, parallel, e =>
             {
                 if (Report.ConstraintCounts[e] == 0) return;
-                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral));
+                PieceTrees trees = null; // the shape's closest-point trees, for the check and the push
+                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral), ref trees);
                 if (target == null) return;
                 lock (sourceLock)
                     if (onSource == null)
@@ -345,9 +322,10 @@ namespace ExpressionBasis.Solve
                 Report.PassThroughTemplate[e] = templateCount;
                 if (count == 0) return;
                 // Enforced: what the template keeps in front stays in front on the target.
-                Report.PassThroughPushed[e] = onTarget.PushOut(result.Shapes[e], push, MeetingVertices(e));
+                Report.PassThroughPushed[e] = onTarget.PushOut(result.Shapes[e], push, MeetingVertices(e), ref trees);
                 var pushedList = new List<int>();
                 for (int v = 0; v < push.Length; v++) if (push[v]) pushedList.Add(v);
+                // Its own trees: a pushed vertex's displacement, and so its query's reach, can have grown.
                 var still = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, pushedList);
                 int left = 0;
                 if (still != null) for (int v = 0; v < still.Length; v++) if (still[v] && push[v]) left++;
@@ -380,11 +358,20 @@ namespace ExpressionBasis.Solve
             }
             if (!(reach > 0)) return near;
             var grid = new PointGrid(target, constrained, reach);
+            // Only vertices in the constrained ones' box, grown by the reach, can be near one.
+            var low = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
+            var high = -low;
+            for (int v = 0; v < target.Length; v++)
+                if (constrained[v]) { low = Vec3.Min(low, target[v]); high = Vec3.Max(high, target[v]); }
+            low -= new Vec3(reach, reach, reach);
+            high += new Vec3(reach, reach, reach);
             var found = new List<int>();
             for (int v = 0; v < target.Length; v++)
             {
+                var p = target[v];
+                if (p.X < low.X || p.Y < low.Y || p.Z < low.Z || p.X > high.X || p.Y > high.Y || p.Z > high.Z) continue;
                 found.Clear();
-                grid.Within(target[v], reach, found);
+                grid.Within(p, reach, found);
                 if (found.Count > 0) near.Add(v);
             }
             return near;

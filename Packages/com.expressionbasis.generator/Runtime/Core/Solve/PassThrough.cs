@@ -17,9 +17,8 @@ namespace ExpressionBasis.Solve
     public sealed class PassThrough
     {
         readonly Vec3[] _neutral;
-        readonly int[] _triangles, _piece, _trianglePiece;
-        readonly bool[] _use;
-        readonly int _pieceCount;
+        readonly int[] _triangles, _piece;
+        readonly int[][] _pieceTriangles; // each piece's triangles
         readonly PieceTrees _before;
         readonly object _lock = new object();
         readonly Dictionary<int, (SurfacePoint hit, TriangleTree tree)> _nearest = new Dictionary<int, (SurfacePoint, TriangleTree)>(); // per vertex, in the neutral
@@ -31,16 +30,18 @@ namespace ExpressionBasis.Solve
             _neutral = neutral;
             _triangles = triangles;
             _piece = piece;
-            _pieceCount = pieceCount;
             int m = triangles.Length / 3;
-            _trianglePiece = new int[m];
-            _use = new bool[m];
+            var count = new int[Math.Max(pieceCount, 0)];
+            for (int t = 0; t < m; t++) if (piece[triangles[3 * t]] >= 0) count[piece[triangles[3 * t]]]++;
+            _pieceTriangles = new int[count.Length][];
+            for (int q = 0; q < count.Length; q++) _pieceTriangles[q] = new int[count[q]];
+            Array.Clear(count, 0, count.Length);
             for (int t = 0; t < m; t++)
             {
-                _trianglePiece[t] = piece[triangles[3 * t]];
-                _use[t] = _trianglePiece[t] >= 0;
+                int q = piece[triangles[3 * t]];
+                if (q >= 0) _pieceTriangles[q][count[q]++] = t;
             }
-            if (pieceCount >= 2) _before = new PieceTrees(neutral, triangles, _trianglePiece, pieceCount);
+            if (pieceCount >= 2) _before = new PieceTrees(neutral, triangles, _pieceTriangles);
             _radius = new double[neutral.Length];
         }
 
@@ -67,11 +68,20 @@ namespace ExpressionBasis.Solve
         /// <paramref name="only"/>: check these vertices only (null: all).</summary>
         public bool[] Flags(Vec3[] shape, double moveTolerance, bool strict, IReadOnlyList<int> only = null)
         {
-            if (_before == null) return null;
             PieceTrees after = null;
+            return Flags(shape, moveTolerance, strict, only, ref after);
+        }
+
+        /// <summary>As above, with the shape's closest-point trees (<paramref name="after"/>) made
+        /// here where null — over the region of <paramref name="only"/> — and kept for the calls
+        /// that follow on the same shape (<see cref="PushOut"/>, the check after it), whose
+        /// vertices must lie in that region.</summary>
+        internal bool[] Flags(Vec3[] shape, double moveTolerance, bool strict, IReadOnlyList<int> only, ref PieceTrees after)
+        {
+            if (_before == null) return null;
             bool[] flags = null;
             int count = only?.Count ?? _neutral.Length;
-            var region = Region(shape, moveTolerance, only);
+            (Vec3, Vec3)? region = null;
             for (int i = 0; i < count; i++)
             {
                 int v = only != null ? only[i] : i;
@@ -82,7 +92,7 @@ namespace ExpressionBasis.Solve
                 double radius = 2 * moved;
                 var (h0, t0) = Nearest(v, radius);
                 if (!h0.Found || !(Side(t0, h0, _neutral[v]) > 0)) continue;
-                after ??= new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount, region);
+                after ??= new PieceTrees(shape, _triangles, _pieceTriangles, region ??= Region(shape, moveTolerance, only));
                 var (h1, t1) = after.Closest(shape[v], radius, p);
                 if (!h1.Found) continue;
                 var d = shape[v] - h1.Point;
@@ -103,14 +113,25 @@ namespace ExpressionBasis.Solve
         /// </summary>
         public int PushOut(Vec3[] shape, bool[] push, IReadOnlyList<(int a, int b)> meeting = null)
         {
+            PieceTrees after = null;
+            return PushOut(shape, push, meeting, ref after);
+        }
+
+        /// <summary>As above, with the shape's trees from <see cref="Flags"/> (made here where null).</summary>
+        internal int PushOut(Vec3[] shape, bool[] push, IReadOnlyList<(int a, int b)> meeting, ref PieceTrees after)
+        {
             if (_before == null || push == null) return 0;
-            var pushed = new List<int>();
-            for (int v = 0; v < push.Length; v++) if (push[v]) pushed.Add(v);
-            var after = new PieceTrees(shape, _triangles, _trianglePiece, _pieceCount, Region(shape, 0, pushed));
+            if (after == null)
+            {
+                var pushed = new List<int>();
+                for (int v = 0; v < push.Length; v++) if (push[v]) pushed.Add(v);
+                after = new PieceTrees(shape, _triangles, _pieceTriangles, Region(shape, 0, pushed));
+            }
+            var trees = after;
             var moves = new Dictionary<int, Vec3>();
             Vec3? Out(Vec3 q, double moved, int piece)
             {
-                var (hit, tree) = after.Closest(q, 2 * moved, piece);
+                var (hit, tree) = trees.Closest(q, 2 * moved, piece);
                 return hit.Found ? hit.Point + 0.01 * moved * tree.Normal(hit.Triangle) : (Vec3?)null;
             }
             for (int v = 0; v < push.Length; v++)
@@ -130,7 +151,13 @@ namespace ExpressionBasis.Solve
                     var to = Out(0.5 * (shape[a] + shape[b]), moved, _piece[a]);
                     if (to != null) moves[a] = moves[b] = to.Value;
                 }
-            foreach (var kv in moves) shape[kv.Key] = kv.Value; // after every query: the trees read shape
+            var movedPieces = new HashSet<int>();
+            foreach (var kv in moves)
+            {
+                shape[kv.Key] = kv.Value; // after every query: the trees read shape
+                movedPieces.Add(_piece[kv.Key]);
+            }
+            trees.Moved(movedPieces);
             return moves.Count;
         }
 
@@ -171,51 +198,75 @@ namespace ExpressionBasis.Solve
 
     /// <summary>One closest-point tree per piece, built when first asked, with the pieces' boxes:
     /// "the nearest point on another piece" opens only the trees of pieces within reach, rather
-    /// than one tree whose boxes are full of the query's own piece.</summary>
+    /// than one tree whose boxes are full of the query's own piece. Made once per shape and
+    /// shared by its checks and its push (<see cref="Moved"/> after vertices move).</summary>
     sealed class PieceTrees
     {
         readonly Vec3[] _p;
-        readonly int[] _triangles, _trianglePiece;
-        readonly Vec3[] _min, _max;
+        readonly int[] _triangles;
+        readonly int[][] _kept;     // per piece: its triangles in the region
+        readonly Vec3[] _min, _max; // per piece: the box of those (NaN: none)
         readonly TriangleTree[] _trees;
 
+        /// <param name="pieceTriangles">Each piece's triangles.</param>
         /// <param name="region">Only triangles whose box meets this box (null: all).</param>
-        public PieceTrees(Vec3[] positions, int[] triangles, int[] trianglePiece, int pieceCount, (Vec3 low, Vec3 high)? region = null)
+        public PieceTrees(Vec3[] positions, int[] triangles, int[][] pieceTriangles, (Vec3 low, Vec3 high)? region = null)
         {
             _p = positions;
             _triangles = triangles;
-            if (region != null)
+            int pieces = pieceTriangles.Length;
+            _trees = new TriangleTree[pieces];
+            _kept = new int[pieces][];
+            _min = new Vec3[pieces];
+            _max = new Vec3[pieces];
+            var kept = new List<int>();
+            for (int q = 0; q < pieces; q++)
             {
-                // Triangles outside the region belong to no piece here.
-                var (low, high) = region.Value;
-                var kept = (int[])trianglePiece.Clone();
-                for (int t = 0; t < kept.Length; t++)
+                kept.Clear();
+                foreach (int t in pieceTriangles[q])
                 {
-                    if (kept[t] < 0) continue;
-                    Vec3 a = positions[triangles[3 * t]], b = positions[triangles[3 * t + 1]], c = positions[triangles[3 * t + 2]];
-                    var tmin = Vec3.Min(a, Vec3.Min(b, c));
-                    var tmax = Vec3.Max(a, Vec3.Max(b, c));
-                    if (tmax.X < low.X || tmax.Y < low.Y || tmax.Z < low.Z || tmin.X > high.X || tmin.Y > high.Y || tmin.Z > high.Z) kept[t] = -1;
+                    if (region != null)
+                    {
+                        var (low, high) = region.Value;
+                        Vec3 a = positions[triangles[3 * t]], b = positions[triangles[3 * t + 1]], c = positions[triangles[3 * t + 2]];
+                        var tmin = Vec3.Min(a, Vec3.Min(b, c));
+                        var tmax = Vec3.Max(a, Vec3.Max(b, c));
+                        if (tmax.X < low.X || tmax.Y < low.Y || tmax.Z < low.Z || tmin.X > high.X || tmin.Y > high.Y || tmin.Z > high.Z) continue;
+                    }
+                    kept.Add(t);
                 }
-                trianglePiece = kept;
+                _kept[q] = kept.ToArray();
+                Box(q);
             }
-            _trianglePiece = trianglePiece;
-            _trees = new TriangleTree[pieceCount];
-            _min = new Vec3[pieceCount];
-            _max = new Vec3[pieceCount];
-            var seen = new bool[pieceCount];
-            for (int t = 0; t < trianglePiece.Length; t++)
-            {
-                int q = trianglePiece[t];
-                if (q < 0) continue;
+        }
+
+        void Box(int q)
+        {
+            var nan = new Vec3(double.NaN, double.NaN, double.NaN);
+            if (_kept[q].Length == 0) { _min[q] = _max[q] = nan; return; }
+            var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
+            var hi = -lo;
+            foreach (int t in _kept[q])
                 for (int k = 0; k < 3; k++)
                 {
-                    var x = positions[triangles[3 * t + k]];
-                    if (!seen[q]) { _min[q] = _max[q] = x; seen[q] = true; }
-                    else { _min[q] = Vec3.Min(_min[q], x); _max[q] = Vec3.Max(_max[q], x); }
+                    var x = _p[_triangles[3 * t + k]];
+                    lo = Vec3.Min(lo, x);
+                    hi = Vec3.Max(hi, x);
                 }
+            _min[q] = lo;
+            _max[q] = hi;
+        }
+
+        /// <summary>The positions of some vertices of <paramref name="pieces"/> changed: their boxes
+        /// anew, their trees rebuilt when next asked.</summary>
+        public void Moved(IEnumerable<int> pieces)
+        {
+            foreach (int q in pieces)
+            {
+                if (q < 0) continue;
+                lock (_trees) _trees[q] = null;
+                Box(q);
             }
-            for (int q = 0; q < pieceCount; q++) if (!seen[q]) _min[q] = _max[q] = new Vec3(double.NaN, double.NaN, double.NaN);
         }
 
         TriangleTree Tree(int q)
@@ -225,10 +276,15 @@ namespace ExpressionBasis.Solve
                 if (_trees[q] != null) return _trees[q];
                 // The piece's own triangles only (hits are indices into this list; only their
                 // normals are used, from the same tree).
-                var own = new List<int>();
-                for (int t = 0; t < _trianglePiece.Length; t++)
-                    if (_trianglePiece[t] == q) { own.Add(_triangles[3 * t]); own.Add(_triangles[3 * t + 1]); own.Add(_triangles[3 * t + 2]); }
-                return _trees[q] = new TriangleTree(_p, own.ToArray());
+                var own = new int[3 * _kept[q].Length];
+                for (int i = 0; i < _kept[q].Length; i++)
+                {
+                    int t = _kept[q][i];
+                    own[3 * i] = _triangles[3 * t];
+                    own[3 * i + 1] = _triangles[3 * t + 1];
+                    own[3 * i + 2] = _triangles[3 * t + 2];
+                }
+                return _trees[q] = new TriangleTree(_p, own);
             }
         }
 
@@ -240,10 +296,12 @@ namespace ExpressionBasis.Solve
             TriangleTree bestTree = null;
             for (int q = 0; q < _trees.Length; q++)
             {
-                if (q == exclude || double.IsNaN(_min[q].X)) continue;
-                double dx = Math.Max(0, Math.Max(_min[q].X - query.X, query.X - _max[q].X));
-                double dy = Math.Max(0, Math.Max(_min[q].Y - query.Y, query.Y - _max[q].Y));
-                double dz = Math.Max(0, Math.Max(_min[q].Z - query.Z, query.Z - _max[q].Z));
+                if (q == exclude) continue;
+                Vec3 min = _min[q], max = _max[q]; // changed only by Moved, on the thread that owns a shape's trees
+                if (double.IsNaN(min.X)) continue;
+                double dx = Math.Max(0, Math.Max(min.X - query.X, query.X - max.X));
+                double dy = Math.Max(0, Math.Max(min.Y - query.Y, query.Y - max.Y));
+                double dz = Math.Max(0, Math.Max(min.Z - query.Z, query.Z - max.Z));
                 if (dx * dx + dy * dy + dz * dz >= best.Distance * best.Distance) continue;
                 var tree = Tree(q);
                 var hit = tree.Closest(query, Vec3.Zero, best.Distance);
