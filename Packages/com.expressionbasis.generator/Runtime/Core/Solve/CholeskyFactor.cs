@@ -188,23 +188,31 @@ namespace ExpressionBasis.Solve
         /// w = L⁻¹ P b for a sparse b (indices and values in A's order; a repeated index adds up),
         /// over the reach of b's entries in the elimination tree only (the pattern of w: the
         /// paths from them to the root), returned sparse with positions in C's order, increasing.
-        /// <paramref name="work"/> is <see cref="Size"/> long and all zero, and is left so.
+        /// <paramref name="scratch"/> is one thread's (<see cref="NewSparseScratch"/>).
         /// Closure's constraint rows touch six vertices; their reach is a small part of the factor.
         /// </summary>
-        public (int[] index, double[] value) ForwardSparse(IReadOnlyList<int> indices, IReadOnlyList<double> values, double[] work, HashSet<int> reach)
+        public (int[] index, double[] value) ForwardSparse(IReadOnlyList<int> indices, IReadOnlyList<double> values, SparseScratch scratch)
         {
             var inverse = _symbolic.Inverse;
             var parent = _symbolic.Parent;
             var lp = _symbolic.LColumns;
+            var work = scratch.Work;
+            var mark = scratch.Mark;
+            if (++scratch.Stamp == int.MaxValue) { Array.Clear(mark, 0, mark.Length); scratch.Stamp = 1; }
+            int stamp = scratch.Stamp;
+            var reach = scratch.Reach;
             reach.Clear();
             for (int t = 0; t < indices.Count; t++)
             {
                 int j = inverse[indices[t]];
                 work[j] += values[t];
-                for (; j != -1 && reach.Add(j); j = parent[j]) { }
+                for (; j != -1 && mark[j] != stamp; j = parent[j])
+                {
+                    mark[j] = stamp;
+                    reach.Add(j);
+                }
             }
-            var order = new int[reach.Count];
-            reach.CopyTo(order);
+            var order = reach.ToArray();
             Array.Sort(order); // a child comes before its parent in the tree
             foreach (int j in order)
             {
@@ -217,6 +225,19 @@ namespace ExpressionBasis.Solve
             for (int t = 0; t < order.Length; t++) { value[t] = work[order[t]]; work[order[t]] = 0; }
             return (order, value);
         }
+
+        /// <summary>One thread's working memory for <see cref="ForwardSparse"/>: a dense column
+        /// (all zero between calls) and a stamp per position for the reach.</summary>
+        public sealed class SparseScratch
+        {
+            internal readonly double[] Work;
+            internal readonly int[] Mark;
+            internal int Stamp;
+            internal readonly List<int> Reach = new List<int>();
+            internal SparseScratch(int size) { Work = new double[size]; Mark = new int[size]; }
+        }
+
+        public SparseScratch NewSparseScratch() => new SparseScratch(Size);
 
         /// <summary>Slot <paramref name="slot"/> of a block into a column in C's order (no permutation).</summary>
         public static void Unpack(double[] block, int slot, int width, double[] column)

@@ -174,7 +174,7 @@ namespace ExpressionBasis.Solve
             var live = new bool[rowCount];
             var w = new (int[] index, double[] value)[rowCount];
             Parallel.For(0, rowCount, parallel,
-                () => (work: new double[system.Size], reach: new HashSet<int>(), index: new List<int>(6), value: new List<double>(6)),
+                () => (sparse: system.Factor.NewSparseScratch(), index: new List<int>(6), value: new List<double>(6)),
                 (i, _, scratch) =>
                 {
                     scratch.index.Clear();
@@ -188,7 +188,7 @@ namespace ExpressionBasis.Solve
                     }
                     if (scratch.index.Count == 0 || system.Size == 0) return scratch;
                     live[i] = true;
-                    w[i] = system.Factor.ForwardSparse(scratch.index, scratch.value, scratch.work, scratch.reach);
+                    w[i] = system.Factor.ForwardSparse(scratch.index, scratch.value, scratch.sparse);
                     return scratch;
                 },
                 _ => { });
@@ -213,13 +213,21 @@ namespace ExpressionBasis.Solve
                 // A = Wᵀ W = C_e K⁻¹ C_eᵀ (symmetric positive semi-definite), a small ridge for repeated rows.
                 var a = Matrix<double>.Build.Dense(m, m);
                 double trace = 0;
+                var dense = new double[system.Size]; // W_i scattered, for its dot products with the others
                 for (int i = 0; i < m; i++)
+                {
+                    var (index, value) = w[rows[i]];
+                    for (int q = 0; q < index.Length; q++) dense[index[q]] = value[q];
                     for (int j = 0; j <= i; j++)
                     {
-                        double s = SparseDot(w[rows[i]], w[rows[j]]);
+                        var (jIndex, jValue) = w[rows[j]];
+                        double s = 0;
+                        for (int q = 0; q < jIndex.Length; q++) s += dense[jIndex[q]] * jValue[q];
                         a[i, j] = a[j, i] = s;
                         if (i == j) trace += s;
                     }
+                    for (int q = 0; q < index.Length; q++) dense[index[q]] = 0;
+                }
                 for (int i = 0; i < m; i++) a[i, i] += 1e-10 * trace / m;
                 var lu = a.LU();
                 var x = fixedPositions[e];
@@ -247,21 +255,6 @@ namespace ExpressionBasis.Solve
                 }
             });
             Report.SolveSeconds = clock.Elapsed.TotalSeconds;
-        }
-
-        /// <summary>The dot product of two sparse vectors whose indices increase.</summary>
-        static double SparseDot((int[] index, double[] value) p, (int[] index, double[] value) q)
-        {
-            double s = 0;
-            int i = 0, j = 0;
-            while (i < p.index.Length && j < q.index.Length)
-            {
-                int a = p.index[i], b = q.index[j];
-                if (a == b) s += p.value[i++] * q.value[j++];
-                else if (a < b) i++;
-                else j++;
-            }
-            return s;
         }
 
         /// <summary>

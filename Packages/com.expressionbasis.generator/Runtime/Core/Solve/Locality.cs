@@ -108,55 +108,76 @@ namespace ExpressionBasis.Solve
             return s * s * (3 - 2 * s);
         }
 
-        /// <summary>Applies locality in place to one shape's solved positions <paramref name="x"/>.</summary>
+        /// <summary>Applies locality in place to one shape's solved positions <paramref name="x"/>.
+        /// Four passes over the vertices (the template's motion and its largest; the weights and
+        /// the still region's centroids; its covariances; the output), each reading arrays in
+        /// order: it runs for every shape of every transfer (issue 8's speed goal).</summary>
         public void Apply(Vec3[] x, int e)
         {
             int n = _target.Length;
-            var t = TemplateMotion(e);
-            for (int v = 0; v < n; v++) t[v] = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * t[v];
+            var start = _vertices.Start;
+            var sv = _vertices.SourceVertex;
+            var sw = _vertices.Weight;
+            var shape = _shapes[e];
+            // 1. t(v), the template's motion in the target's frame times the piece's F, and |t(v)|.
+            var t = new Vec3[n];
+            var length = new double[n];
             double max = 0;
-            for (int v = 0; v < n; v++) max = Math.Max(max, t[v].Length);
-            var w = new double[n];
             for (int v = 0; v < n; v++)
-                w[v] = _vertices.Start[v + 1] == _vertices.Start[v] ? 1 : max > 0 ? Weight(t[v].Length / max, _still, _full) : 0;
+            {
+                var sum = Vec3.Zero;
+                for (int k = start[v]; k < start[v + 1]; k++) sum += sw[k] * (shape[sv[k]] - _source[sv[k]]);
+                var tv = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * _align.ApplyToVector(sum);
+                t[v] = tv;
+                double l = tv.Length;
+                length[v] = l;
+                if (l > max) max = l;
+            }
 
-            // Per piece: the rigid motion that best takes the solved positions onto the wanted
-            // ones (neutral + t) over the still region, weights (1 − w)·area.
+            // 2. The weights (into `length`), and per piece the centroids of the solved and the
+            // wanted positions (neutral + t) over the still region, weights (1 − w)·area.
+            var w = length;
             var moved = new Vec3[_pieces];
             var wanted = new Vec3[_pieces];
             var mass = new double[_pieces];
+            var moving = new bool[_pieces];
             for (int v = 0; v < n; v++)
             {
+                bool corresponded = start[v + 1] != start[v];
+                double wv = !corresponded ? 1 : max > 0 ? Weight(length[v] / max, _still, _full) : 0;
+                w[v] = wv;
                 int r = _piece[v];
-                if (r < 0 || _vertices.Start[v + 1] == _vertices.Start[v]) continue;
-                double a = (1 - w[v]) * _area[v];
+                if (r < 0) continue;
+                if (wv > 0) moving[r] = true;
+                if (!corresponded) continue;
+                double a = (1 - wv) * _area[v];
                 if (!(a > 0)) continue;
                 moved[r] += a * x[v];
                 wanted[r] += a * (_target[v] + t[v]);
                 mass[r] += a;
             }
-            var cov = new Mat3[_pieces];
-            var spread = new Mat3[_pieces];
             for (int r = 0; r < _pieces; r++)
                 if (mass[r] > 0) { moved[r] /= mass[r]; wanted[r] /= mass[r]; }
+
+            // 3. The covariances about the centroids, then the best rotation per piece. A piece that
+            // is still throughout (w = 0: the output is t whatever Q) needs no fit.
+            var cov = new Mat3[_pieces];
+            var spread = new Mat3[_pieces];
             for (int v = 0; v < n; v++)
             {
                 int r = _piece[v];
-                if (r < 0 || !(mass[r] > 0) || _vertices.Start[v + 1] == _vertices.Start[v]) continue;
+                if (r < 0 || !moving[r] || !(mass[r] > 0) || start[v + 1] == start[v]) continue;
                 double a = (1 - w[v]) * _area[v];
                 if (!(a > 0)) continue;
                 var q = x[v] - moved[r];
                 cov[r] += a * Mat3.Outer(_target[v] + t[v] - wanted[r], q);
                 spread[r] += a * Mat3.Outer(q, q);
             }
-            // A piece that is still throughout (w = 0: the output is t whatever Q) needs no fit.
-            var moving = new bool[_pieces];
-            for (int v = 0; v < n; v++)
-                if (_piece[v] >= 0 && w[v] > 0) moving[_piece[v]] = true;
             var rotation = new Mat3[_pieces];
             for (int r = 0; r < _pieces; r++)
                 rotation[r] = moving[r] && mass[r] > 0 ? BestRotation(cov[r], spread[r]) : Mat3.Identity;
 
+            // 4. The output: w·(Q x − x₀) + (1 − w)·t.
             for (int v = 0; v < n; v++)
             {
                 if (_pinned[v]) continue; // held at the target neutral, exactly

@@ -83,9 +83,12 @@ namespace ExpressionBasis.Tests.Transfer
             for (int t = 0; t < indices.Count; t++) dense[indices[t]] += values[t];
             var columns = new List<double[]> { dense };
             system.ForwardInPlace(columns);
-            var work = new double[n];
-            var (index, value) = system.Factor.ForwardSparse(indices, values, work, new HashSet<int>());
-            Assert.That(work.All(x => x == 0), "the work vector is left zero");
+            var scratch = system.Factor.NewSparseScratch();
+            var (index, value) = system.Factor.ForwardSparse(indices, values, scratch);
+            // The scratch is left ready: its work column zero, its marks renewed by the next call.
+            var again = system.Factor.ForwardSparse(indices, values, scratch);
+            Assert.That(again.index, Is.EqualTo(index));
+            Assert.That(again.value, Is.EqualTo(value));
             Assert.That(index, Is.Ordered.Ascending);
             Assert.That(index.Length, Is.LessThan(n / 2), "the reach, not the whole vector");
             var sparse = new double[n];
