@@ -40,7 +40,7 @@ namespace ExpressionBasis.Solve
         {
             internal double[] X, Y, Z, DX, DY, DZ, Motion;
             internal int[] Members;
-            internal readonly MotionGrid Grid = new MotionGrid();
+            internal readonly MotionGrid Grid = new MotionGrid(), FineGrid = new MotionGrid();
             internal readonly SurfacePath Path;
             internal readonly int[] Taken;
             internal int Stamp;
@@ -113,27 +113,29 @@ namespace ExpressionBasis.Solve
             for (int i = 0; i < m; i++)
                 if (x[i] >= lx && y[i] >= ly && z[i] >= lz && x[i] <= hx && y[i] <= hy && z[i] <= hz)
                     w.Members[members++] = i;
-            var grid = w.Grid;
-            grid.Build(w.Members, members, x, y, z, dx, dy, dz, motion, touch);
-
+            // Two grids: starts whose ball is at most a quarter of `touch` (those that move little:
+            // over half of them on the ICT head) search the 27 cells of a grid that fine, the
+            // others the 27 cells of one whose cell is `touch`.
+            const int Fine = 4;
+            double split = reach * Fine > 0 ? touch / (Fine * reach) : double.PositiveInfinity; // motion of a ball of touch / Fine
+            bool anyFine = false, anyCoarse = false;
+            for (int k = 0; k < members; k++)
+            {
+                double mv = motion[w.Members[k]];
+                if (mv > split) anyCoarse = true;
+                else if (mv > mustMove) anyFine = true;
+            }
             var candidates = w.Candidates;
             candidates.Clear();
-            int buckets = grid.Mask + 1;
-            for (int b = 0; b < buckets; b++)
+            if (anyCoarse)
             {
-                int bs = grid.Start[b], be = grid.Start[b + 1];
-                for (int q0 = bs; q0 < be; q0++)
-                {
-                    if (grid.Motion[q0] <= mustMove) break; // the rest of the bucket moves less
-                    // The starts of q0's cell (a bucket can hold several cells), unless an
-                    // earlier start of the bucket had that cell.
-                    long cx = grid.CX[q0], cy = grid.CY[q0], cz = grid.CZ[q0];
-                    bool earlier = false;
-                    for (int q = bs; q < q0 && !earlier; q++)
-                        earlier = grid.CX[q] == cx && grid.CY[q] == cy && grid.CZ[q] == cz; // q moves more: a start too
-                    if (earlier) continue;
-                    SearchCell(w, q0, be, cx, cy, cz, mustMove, touch, reach, differ2, apart, ratio);
-                }
+                w.Grid.Build(w.Members, members, x, y, z, dx, dy, dz, motion, touch);
+                SearchLevel(w, w.Grid, Math.Max(mustMove, split), touch, reach, differ2, apart, ratio);
+            }
+            if (anyFine)
+            {
+                w.FineGrid.Build(w.Members, members, x, y, z, dx, dy, dz, motion, touch / Fine);
+                SearchLevel(w, w.FineGrid, mustMove, touch, reach, differ2, apart, ratio, below: split);
             }
 
             // A bucket reached from two of the cells around a start: the same pair twice.
@@ -159,35 +161,59 @@ namespace ExpressionBasis.Solve
             return result;
         }
 
+        /// <summary>The candidates of the starts of one grid: the points that move more than
+        /// <paramref name="above"/> and at most <paramref name="below"/>, grouped by cell.</summary>
+        void SearchLevel(Worker w, MotionGrid grid, double above, double touch, double reach, double differ2, double apart, double ratio,
+                         double below = double.PositiveInfinity)
+        {
+            int buckets = grid.Mask + 1;
+            for (int b = 0; b < buckets; b++)
+            {
+                int bs = grid.Start[b], be = grid.Start[b + 1];
+                for (int q0 = bs; q0 < be; q0++)
+                {
+                    if (grid.Motion[q0] <= above) break; // the rest of the bucket moves less
+                    if (grid.Motion[q0] > below) continue;
+                    // The starts of q0's cell (a bucket can hold several cells), unless an
+                    // earlier start of the bucket had that cell.
+                    long cx = grid.CX[q0], cy = grid.CY[q0], cz = grid.CZ[q0];
+                    bool earlier = false;
+                    for (int q = bs; q < q0 && !earlier; q++)
+                        earlier = grid.Motion[q] <= below && grid.CX[q] == cx && grid.CY[q] == cy && grid.CZ[q] == cz; // q moves more: a start too
+                    if (earlier) continue;
+                    SearchCell(w, grid, q0, be, cx, cy, cz, above, below, touch, reach, differ2, apart, ratio);
+                }
+            }
+        }
+
         /// <summary>The candidates of the starts in one cell (from grid point q0 to the end of its
         /// bucket): the buckets of the 27 cells around it, less those that cannot hold a partner
         /// (every point moves more than every start, or the displacements differ too little).</summary>
-        void SearchCell(Worker w, int q0, int bucketEnd, long cx, long cy, long cz,
-                        double mustMove, double touch, double reach, double differ2, double apart, double ratio)
+        void SearchCell(Worker w, MotionGrid g, int q0, int bucketEnd, long cx, long cy, long cz,
+                        double above, double below, double touch, double reach, double differ2, double apart, double ratio)
         {
-            var g = w.Grid;
             int count = 0;
             double lx = double.MaxValue, ly = double.MaxValue, lz = double.MaxValue;
             double hx = double.MinValue, hy = double.MinValue, hz = double.MinValue, most = 0;
             var group = w.Group;
             for (int q = q0; q < bucketEnd; q++)
             {
-                if (g.Motion[q] <= mustMove) break; // the rest of the bucket moves less
+                if (g.Motion[q] <= above) break; // the rest of the bucket moves less
+                if (g.Motion[q] > below) continue;
                 if (g.CX[q] != cx || g.CY[q] != cy || g.CZ[q] != cz) continue;
-                if (count == group.Length) { SearchGroup(w, group, count, lx, ly, lz, hx, hy, hz, most, cx, cy, cz, touch, reach, differ2, apart, ratio); count = 0; lx = ly = lz = double.MaxValue; hx = hy = hz = double.MinValue; most = 0; }
+                if (count == group.Length) { SearchGroup(w, g, group, count, lx, ly, lz, hx, hy, hz, most, cx, cy, cz, touch, reach, differ2, apart, ratio); count = 0; lx = ly = lz = double.MaxValue; hx = hy = hz = double.MinValue; most = 0; }
                 group[count++] = q;
                 lx = Math.Min(lx, g.DX[q]); hx = Math.Max(hx, g.DX[q]);
                 ly = Math.Min(ly, g.DY[q]); hy = Math.Max(hy, g.DY[q]);
                 lz = Math.Min(lz, g.DZ[q]); hz = Math.Max(hz, g.DZ[q]);
                 most = Math.Max(most, g.Motion[q]);
             }
-            if (count > 0) SearchGroup(w, group, count, lx, ly, lz, hx, hy, hz, most, cx, cy, cz, touch, reach, differ2, apart, ratio);
+            if (count > 0) SearchGroup(w, g, group, count, lx, ly, lz, hx, hy, hz, most, cx, cy, cz, touch, reach, differ2, apart, ratio);
         }
 
-        void SearchGroup(Worker w, int[] group, int count, double lx, double ly, double lz, double hx, double hy, double hz, double most,
+        void SearchGroup(Worker w, MotionGrid g, int[] group, int count, double lx, double ly, double lz, double hx, double hy, double hz, double most,
                          long cx, long cy, long cz, double touch, double reach, double differ2, double apart, double ratio)
         {
-            var g = w.Grid;
             // Locals, not the grid's fields, in the loops below: the JIT keeps them in registers.
             double[] X = g.X, Y = g.Y, Z = g.Z, DX = g.DX, DY = g.DY, DZ = g.DZ, motion = g.Motion, box = g.Box;
             int[] index = g.Index, start = g.Start, vertices = _vertices, piece = _piece;
