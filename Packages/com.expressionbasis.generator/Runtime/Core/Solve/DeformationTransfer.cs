@@ -144,7 +144,7 @@ namespace ExpressionBasis.Solve
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
                 frames.AlignedGradients(shape, align.Rotation, gradients, neededSource);
-                normal.AccumulateRightHandSide(op, map, weight, s => gradients[s], x, rx, ry, rz);
+                normal.AccumulateRightHandSide(op, map, weight, gradients, x, rx, ry, rz);
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;

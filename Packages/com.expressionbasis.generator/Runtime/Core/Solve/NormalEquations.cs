@@ -70,24 +70,28 @@ namespace ExpressionBasis.Solve
         /// of I), minus the coupling to fixed vertices at positions <paramref name="x"/>.
         /// </summary>
         public void AccumulateRightHandSide(TargetGradientOperator op, TriangleMap map, double[] weight,
-                                            System.Func<int, Mat3> sourceGradient, Vec3[] x,
+                                            Mat3[] sourceGradient, Vec3[] x,
                                             double[] rx, double[] ry, double[] rz)
         {
             for (int p = 0; p < map.Count; p++)
             {
                 double w = weight[p];
                 if (!(w > 0)) continue;
-                AddTriangle(op, map.Target[p], w, sourceGradient(map.Source[p]), x, rx, ry, rz);
+                AddTriangle(op, map.Target[p], w, in sourceGradient[map.Source[p]], x, rx, ry, rz);
             }
             if (_identity == null) return;
             for (int t = 0; t < _identity.Length; t++)
-                if (_identity[t] > 0) AddTriangle(op, t, _identity[t], Mat3.Identity, x, rx, ry, rz);
+                if (_identity[t] > 0) AddTriangle(op, t, _identity[t], in Identity, x, rx, ry, rz);
         }
 
-        void AddTriangle(TargetGradientOperator op, int t, double w, Mat3 s, Vec3[] x, double[] rx, double[] ry, double[] rz)
+        static readonly Mat3 Identity = Mat3.Identity;
+
+        // The gradient by reference: a per-pair copy of 72 bytes and a delegate call per pair cost
+        // more than the arithmetic (issue 10's source-gradients goal).
+        void AddTriangle(TargetGradientOperator op, int t, double w, in Mat3 s, Vec3[] x, double[] rx, double[] ry, double[] rz)
         {
             var tri = op.Triangles;
-            Vec3 s0 = s.Row(0), s1 = s.Row(1), s2 = s.Row(2);
+            Vec3 s0 = new Vec3(s.M00, s.M01, s.M02), s1 = new Vec3(s.M10, s.M11, s.M12), s2 = new Vec3(s.M20, s.M21, s.M22);
             int v0 = tri[3 * t], v1 = tri[3 * t + 1], v2 = tri[3 * t + 2];
             int c0 = Column[v0], c1 = Column[v1], c2 = Column[v2];
             Vec3 g0 = op.G[3 * t], g1 = op.G[3 * t + 1], g2 = op.G[3 * t + 2];
