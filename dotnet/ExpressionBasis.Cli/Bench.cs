@@ -24,6 +24,7 @@ namespace ExpressionBasis.Cli
        expression-basis bench --ict-face DIR
        expression-basis bench --ict-head-face DIR
        expression-basis bench --suggest DIR
+       expression-basis bench --ict-subdivided DIR
 
 Runs generate and prints the time of each phase (read, gradient operator, factorization,
 solve, write) and the peak memory. --ict DIR runs the ICT Face Model from DIR: its 57
@@ -41,7 +42,10 @@ onto that target; with the time of each round of the correspondence solver.
 (57 expressions) onto a re-tessellated ICT face from the 68 landmarks, with closure and
 locality off, each alone and both.
 --suggest DIR times suggest-markers phase by phase: the whole ICT head (26,719 vertices) and its
-68 landmarks onto a seeded identity's face re-tessellated and subdivided (37,280 vertices).";
+68 landmarks onto a seeded identity's face re-tessellated and subdivided (37,280 vertices).
+--ict-subdivided DIR measures the peak memory of generate on the ICT head and its 57
+expressions subdivided twice (16× the triangles) onto the identity subdivided alike: generate
+runs as a child process, alone and then two copies at once (Linux: peak read from /proc).";
 
         public static int Run(IReadOnlyList<string> args, TextWriter output, TextWriter err)
         {
@@ -57,6 +61,11 @@ locality off, each alone and both.
                 {
                     if (rest.Count != 2) throw new UsageException("--ict-head-face needs the folder of the ICT Face Model");
                     return HeadOntoFaceBench.Run(rest[1], output);
+                }
+                if (rest.Count >= 1 && rest[0] == "--ict-subdivided")
+                {
+                    if (rest.Count != 2) throw new UsageException("--ict-subdivided needs the folder of the ICT Face Model");
+                    return SubdividedHeadBench.Run(rest[1], output, err);
                 }
                 if (rest.Count >= 1 && rest[0] == "--suggest")
                 {
