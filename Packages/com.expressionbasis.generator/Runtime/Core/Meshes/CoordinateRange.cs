@@ -57,13 +57,16 @@ namespace ExpressionBasis.Meshes
         internal static void Check(ObjMesh mesh, string file, IReadOnlyList<int> lines)
         {
             var p = mesh.Positions;
+            double largest = 0;
             for (int i = 0; i < p.Length; i++)
             {
                 double c = Largest(p[i]);
                 if (Math.Abs(c) > MaxMagnitude)
                     throw new ObjFormatException(file, Line(lines, i),
                         $"vertex coordinate {Format(c)} is beyond ±1e100: more than the solve can carry (it multiplies coordinates, which would overflow)");
+                if (Math.Abs(c) > largest) largest = Math.Abs(c);
             }
+            if (SurelyWithinEdgeRatio(mesh, largest)) return;
             double median = MedianEdgeLength(mesh);
             if (median == 0) return;
             double limit = MaxEdgeRatio * median;
@@ -76,6 +79,40 @@ namespace ExpressionBasis.Meshes
                         $"({median.ToString("G6", CultureInfo.InvariantCulture)}); the solve carries coordinates up to 1e15 times it, where a double still resolves an edge: " +
                         "is this vertex misplaced, or the unit wrong?");
             }
+        }
+
+        /// <summary>
+        /// True where the median edge is certainly at least <paramref name="largest"/> / 1e15, so
+        /// that no coordinate fails the relative check: at most n/2 of the n nonzero edges are
+        /// shorter than that bound. It needs no array of lengths, no square root and no selection
+        /// (the median took a fifth of an ICT expression's read), and decides with a margin of
+        /// 1e-6 on squared lengths, far above their rounding; where it cannot decide (a mesh that
+        /// is near or over the limit, or so small that squares underflow) it says false and the
+        /// exact median decides, as before.
+        /// </summary>
+        static bool SurelyWithinEdgeRatio(ObjMesh mesh, double largest)
+        {
+            double bound = largest / MaxEdgeRatio * (1 + 1e-9); // MaxEdgeRatio × bound rounds to ≥ largest
+            if (!(bound > 1e-140)) return false; // bound² and the edges' squares could underflow
+            double below = bound * bound * (1 + 1e-6);
+            var p = mesh.Positions;
+            var start = mesh.FaceStart;
+            var corner = mesh.CornerPosition;
+            int nonzero = 0, shorter = 0;
+            for (int f = 0; f + 1 < start.Length; f++)
+            {
+                int a = start[f], e = start[f + 1];
+                for (int c = a; c < e; c++)
+                {
+                    Vec3 u = p[corner[c]], v = p[corner[c + 1 < e ? c + 1 : a]];
+                    double x = u.X - v.X, y = u.Y - v.Y, z = u.Z - v.Z;
+                    if (x == 0 && y == 0 && z == 0) continue; // a zero edge, left out of the median
+                    nonzero++;
+                    if (x * x + y * y + z * z < below) shorter++;
+                }
+            }
+            // The median is the (n/2)-th smallest (from 0): at least the bound when at most n/2 are shorter.
+            return nonzero == 0 || shorter <= nonzero / 2;
         }
 
         static int Line(IReadOnlyList<int> lines, int i) => lines != null && i < lines.Count ? lines[i] : 0;

@@ -89,6 +89,20 @@ namespace ExpressionBasis.Tests.Meshes
         }
 
         [Test]
+        public void AVertexAtTheEdgeLimitReadsAndOneJustBeyondIsRefused()
+        {
+            // The check first counts edges against a bound with a margin and takes the exact median
+            // only where that cannot decide: at the limit (1e15 × 0.25 exactly) it must still be exact.
+            using (var temp = new TempFolder())
+            {
+                Assert.That(ReadText(temp, WithVertex(Grid(8, 0.25), 20, "2.5e14")).Positions[20].X, Is.EqualTo(2.5e14));
+                Assert.That(ReadText(temp, WithVertex(Grid(8, 0.25), 20, "1e14")).Positions[20].X, Is.EqualTo(1e14));
+                Refused(temp, WithVertex(Grid(8, 0.25), 20, "2.5000000000001e14"), 22, "median edge length (0.25)");
+                Refused(temp, WithVertex(Grid(8, 0.25), 20, "-2.5000000000001e14"), 22, "median edge length (0.25)");
+            }
+        }
+
+        [Test]
         public void AWholeMeshScaledBy1e200IsRefused()
         {
             using (var temp = new TempFolder())
