@@ -35,38 +35,15 @@ namespace ExpressionBasis.Meshes
             positionLines.Clear();
             // About 40 bytes a statement in exported OBJ files: enough room that the lists rarely grow.
             var b = builder ?? new ObjMeshBuilder(name, length / 40);
-            b.Clear(name);
+            b.Clear(name, positionsOnly);
             int end = start + length;
             int pos = start, lineNo = 0;
+            // One pass: each statement is parsed where it lies and its line's end checked after it
+            // (control bytes, a lone CR and a continuation send the file to the text path).
             while (pos < end)
             {
                 lineNo++;
-                // One pass to the line's end: control bytes and lone CRs go to the text path;
-                // `unusual` marks a byte that only a comment may hold (not ASCII, or '#').
-                int stop = pos, next;
-                bool unusual = false;
-                while (true)
-                {
-                    if (stop == end) { next = end; break; }
-                    byte c = bytes[stop];
-                    if (c >= 0x20)
-                    {
-                        if (c >= 0x80 || c == (byte)'#') unusual = true;
-                        stop++;
-                        continue;
-                    }
-                    if (c == Lf) { next = stop + 1; break; }
-                    if (c == Cr)
-                    {
-                        if (stop + 1 < end && bytes[stop + 1] == Lf) { next = stop + 2; break; }
-                        return null; // a lone CR (classic Mac OS line ends)
-                    }
-                    if (c != Tab && c != FormFeed) return null; // binary data
-                    stop++;
-                }
-                if (stop > pos && bytes[stop - 1] == (byte)'\\') return null; // continuation
-                if (!ParseLine(bytes, pos, stop, unusual, lineNo, b, positionLines)) return null;
-                pos = next;
+                if (!ParseLine(bytes, pos, ref pos, end, lineNo, b, positionLines)) return null;
             }
             // No vertices, no faces, a forward reference past the end: the text path's errors.
             if (b.PositionCount == 0 || b.FaceCount == 0 || !b.CornersInRange()) return null;
@@ -75,44 +52,97 @@ namespace ExpressionBasis.Meshes
 
         static bool IsBlank(byte c) => c == Space || c == Tab || c == FormFeed;
 
-        /// <summary>False where the text path must read the file.</summary>
-        static bool ParseLine(byte[] s, int i, int stop, bool unusual, int lineNo, ObjMeshBuilder b, List<int> positionLines)
+        /// <summary>
+        /// From <paramref name="i"/> to the end of the line starting at <paramref name="lineStart"/>:
+        /// false at a control byte other than tab and form feed, a lone CR (classic Mac OS line
+        /// ends), a line ending in a backslash (a continuation), and, unless the line is a comment,
+        /// at a byte that only a comment may hold (not ASCII, or '#': a trailing comment).
+        /// <paramref name="i"/> ends at the next line's start, <paramref name="stop"/> at this one's end.
+        /// </summary>
+        static bool LineEnd(byte[] s, int lineStart, ref int i, int end, bool comment, out int stop)
         {
-            while (i < stop && IsBlank(s[i])) i++;
-            if (i == stop || s[i] == (byte)'#') return true; // blank, or a comment in any bytes
+            while (true)
+            {
+                if (i == end) { stop = end; break; }
+                byte c = s[i];
+                if (c >= 0x20)
+                {
+                    if (!comment && (c >= 0x80 || c == (byte)'#')) { stop = i; return false; }
+                    i++;
+                    continue;
+                }
+                if (c == Lf) { stop = i; i++; break; }
+                if (c == Cr && i + 1 < end && s[i + 1] == Lf) { stop = i; i += 2; break; }
+                if (c != Tab && c != FormFeed) { stop = i; return false; } // binary data, or a lone CR
+                i++;
+            }
+            return !(stop > lineStart && s[stop - 1] == (byte)'\\');
+        }
+
+        /// <summary>The line at <paramref name="lineStart"/>; <paramref name="next"/> becomes the
+        /// next line's start. False where the text path must read the file.</summary>
+        static bool ParseLine(byte[] s, int lineStart, ref int next, int end, int lineNo, ObjMeshBuilder b, List<int> positionLines)
+        {
+            int i = lineStart, stop;
+            while (i < end && IsBlank(s[i])) i++;
+            if (i == end || s[i] < 0x20 || s[i] == (byte)'#') // blank, or a comment in any bytes
+            {
+                bool ok = LineEnd(s, lineStart, ref i, end, true, out stop);
+                next = i;
+                return ok;
+            }
             // A statement: plain ASCII and no '#' (a trailing comment), else the text path reads it.
-            if (unusual) return false;
             int k0 = i;
-            while (i < stop && !IsBlank(s[i])) i++;
+            while (i < end && s[i] > Space) i++;
             int keyLength = i - k0;
             byte k1 = s[k0], k2 = keyLength > 1 ? s[k0 + 1] : (byte)0;
             if (keyLength == 1 && k1 == (byte)'v')
             {
-                if (!Number(s, ref i, stop, out double x) || !Number(s, ref i, stop, out double y) || !Number(s, ref i, stop, out double z))
+                if (!Number(s, ref i, end, out double x) || !Number(s, ref i, end, out double y) || !Number(s, ref i, end, out double z))
                     return false;
                 positionLines.Add(lineNo);
                 b.AddPosition(new Vec3(x, y, z));
             }
-            else if (keyLength == 1 && k1 == (byte)'f') return Face(s, i, stop, lineNo, b);
+            else if (keyLength == 1 && k1 == (byte)'f')
+            {
+                if (!Face(s, ref i, end, lineNo, b)) return false;
+            }
             else if (keyLength == 2 && k1 == (byte)'v' && k2 == (byte)'t')
             {
-                if (!Number(s, ref i, stop, out double u)) return false;
+                if (!Number(s, ref i, end, out double u)) return false;
                 int j = i;
-                while (j < stop && IsBlank(s[j])) j++;
+                while (j < end && IsBlank(s[j])) j++;
                 double v = 0;
-                if (j < stop && !Number(s, ref i, stop, out v)) return false;
+                if (j < end && s[j] > Space && !Number(s, ref i, end, out v)) return false;
                 b.AddTexCoord(u, v);
             }
             else if (keyLength == 2 && k1 == (byte)'v' && k2 == (byte)'n')
             {
-                if (!Number(s, ref i, stop, out double x) || !Number(s, ref i, stop, out double y) || !Number(s, ref i, stop, out double z))
+                if (!Number(s, ref i, end, out double x) || !Number(s, ref i, end, out double y) || !Number(s, ref i, end, out double z))
                     return false;
                 b.AddNormal(new Vec3(x, y, z));
             }
-            else if (keyLength == 6 && Matches(s, k0, "usemtl")) b.UseMaterial(Trimmed(s, i, stop));
-            else if (keyLength == 1 && (k1 == (byte)'g' || k1 == (byte)'o')) b.UseGroup(Trimmed(s, i, stop));
-            // Every other statement (mtllib, s, l, ...) is kept only in the layout, which is not read here.
-            return true;
+            else if (keyLength == 6 && Matches(s, k0, "usemtl"))
+            {
+                int from = i;
+                if (!LineEnd(s, lineStart, ref i, end, false, out stop)) return false;
+                next = i;
+                b.UseMaterial(Trimmed(s, from, stop));
+                return true;
+            }
+            else if (keyLength == 1 && (k1 == (byte)'g' || k1 == (byte)'o'))
+            {
+                int from = i;
+                if (!LineEnd(s, lineStart, ref i, end, false, out stop)) return false;
+                next = i;
+                b.UseGroup(Trimmed(s, from, stop));
+                return true;
+            }
+            // Every other statement (mtllib, s, l, ...) is kept only in the layout, which is not read
+            // here; what follows a statement's data (a w, vertex colours) is passed over, as the text path does.
+            bool fine = LineEnd(s, lineStart, ref i, end, false, out stop);
+            next = i;
+            return fine;
         }
 
         static bool Matches(byte[] s, int at, string keyword)
@@ -130,27 +160,29 @@ namespace ExpressionBasis.Meshes
             return new string(chars);
         }
 
-        static bool Face(byte[] s, int i, int stop, int lineNo, ObjMeshBuilder b)
+        /// <summary>The corners of an `f` line from <paramref name="i"/>, which ends at the first
+        /// byte after them that is neither blank nor part of a corner (the line's end).</summary>
+        static bool Face(byte[] s, ref int i, int end, int lineNo, ObjMeshBuilder b)
         {
             int corners = 0;
             bool hasT = false, hasN = false;
             while (true)
             {
-                while (i < stop && IsBlank(s[i])) i++;
-                if (i == stop) break;
-                if (!Index(s, ref i, stop, b.PositionCount, out int v)) return false;
+                while (i < end && IsBlank(s[i])) i++;
+                if (i == end || s[i] < Space) break;
+                if (!Index(s, ref i, end, b.PositionCount, out int v)) return false;
                 int t = -1, n = -1;
-                if (i < stop && s[i] == (byte)'/')
+                if (i < end && s[i] == (byte)'/')
                 {
                     i++;
-                    if (i < stop && s[i] != (byte)'/' && !IsBlank(s[i]) && !Index(s, ref i, stop, b.TexCoordCount, out t)) return false;
-                    if (i < stop && s[i] == (byte)'/')
+                    if (i < end && s[i] != (byte)'/' && s[i] > Space && !Index(s, ref i, end, b.TexCoordCount, out t)) return false;
+                    if (i < end && s[i] == (byte)'/')
                     {
                         i++;
-                        if (i < stop && !IsBlank(s[i]) && !Index(s, ref i, stop, b.NormalCount, out n)) return false;
+                        if (i < end && s[i] > Space && !Index(s, ref i, end, b.NormalCount, out n)) return false;
                     }
                 }
-                if (i < stop && !IsBlank(s[i])) return false; // "1/2/3/4", "1x": the text path's error
+                if (i < end && s[i] > Space) return false; // "1/2/3/4", "1x": the text path's error
                 if (corners == 0) { hasT = t >= 0; hasN = n >= 0; }
                 else if (hasT != (t >= 0) || hasN != (n >= 0)) return false;
                 b.AddCorner(v, t, n);
@@ -187,28 +219,32 @@ namespace ExpressionBasis.Meshes
         }
 
         /// <summary>The next blank-separated token as a finite number, parsed as the text path
-        /// parses it (<see cref="ObjReader.TryParseFast"/>, else double.TryParse, invariant).</summary>
-        static bool Number(byte[] s, ref int i, int stop, out double value)
+        /// parses it (<see cref="ObjReader.TryParseFast"/>, else double.TryParse, invariant). The
+        /// fast path reads the digits where they lie; a token it does not take is read again whole.</summary>
+        static bool Number(byte[] s, ref int i, int end, out double value)
         {
-            value = 0;
-            while (i < stop && IsBlank(s[i])) i++;
+            while (i < end && IsBlank(s[i])) i++;
             int a = i;
-            while (i < stop && !IsBlank(s[i])) i++;
+            if (TryParseFast(s, ref i, end, out value) && (i == end || s[i] <= Space)) return true; // finite: ≤ 15 digits × 10^±22
+            i = a;
+            while (i < end && s[i] > Space) i++;
             int n = i - a;
-            if (n == 0) return false;
-            if (!TryParseFast(s, a, i, out value))
+            if (n == 0 || n > 256) return false;
+            Span<char> chars = stackalloc char[n];
+            for (int k = 0; k < n; k++)
             {
-                if (n > 256) return false;
-                Span<char> chars = stackalloc char[n];
-                for (int k = 0; k < n; k++) chars[k] = (char)s[a + k];
-                if (!double.TryParse(chars, NumberStyles.Float, CultureInfo.InvariantCulture, out value)) return false;
+                byte c = s[a + k];
+                if (c >= 0x80 || c == (byte)'#') return false; // UTF-8 or a comment: the text path's to read
+                chars[k] = (char)c;
             }
+            if (!double.TryParse(chars, NumberStyles.Float, CultureInfo.InvariantCulture, out value)) return false;
             return !double.IsNaN(value) && !double.IsInfinity(value);
         }
 
-        /// <summary><see cref="ObjReader.TryParseFast"/> on ASCII bytes [a, stop): the same
-        /// Clinger fast path, the same answers.</summary>
-        static bool TryParseFast(byte[] s, int i, int n, out double value)
+        /// <summary><see cref="ObjReader.TryParseFast"/> on the bytes from <paramref name="i"/>: the
+        /// same Clinger fast path, the same answers. It stops at the first byte that is not part of
+        /// the number; the caller checks that the token ends there.</summary>
+        static bool TryParseFast(byte[] s, ref int i, int n, out double value)
         {
             value = 0;
             bool negative = false;
@@ -246,7 +282,6 @@ namespace ExpressionBasis.Meshes
                 if (expDigits == 0) return false;
                 exponent += negativeExponent ? -e : e;
             }
-            if (i != n) return false;
             return ObjReader.FastValue(mantissa, exponent, negative, out value);
         }
     }

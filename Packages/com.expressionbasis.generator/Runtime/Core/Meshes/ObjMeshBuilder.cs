@@ -39,8 +39,16 @@ namespace ExpressionBasis.Meshes
 
         /// <summary>Empties the builder for another file, keeping its lists' room (a reader of many
         /// files of one size then allocates them once).</summary>
-        public void Clear(string name)
+        public void Clear(string name) => Clear(name, false);
+
+        /// <param name="positionsOnly">Keep only what <see cref="BuildPositionsAndFaces"/> builds:
+        /// texture coordinates and normals are counted, corners' texture and normal indices
+        /// checked against those counts, and nothing else stored (a source expression's read).</param>
+        public void Clear(string name, bool positionsOnly)
         {
+            _positionsOnly = positionsOnly;
+            _texCoordCount = _normalCount = 0;
+            _largestT = _largestN = -1;
             _name = name;
             _positions.Clear(); _texCoords.Clear(); _normals.Clear();
             _faceStart.Clear(); _faceStart.Add(0);
@@ -50,13 +58,23 @@ namespace ExpressionBasis.Meshes
             _groups.Clear(); _groupIndex.Clear(); _currentGroup = -1;
         }
 
+        bool _positionsOnly;
+        int _texCoordCount, _normalCount, _largestT, _largestN; // for positions only
+
         public int FaceCount => _faceStart.Count - 1;
 
         /// <summary>Whether every corner's indices lie within what the file defines (forward
         /// references are checked once all of it is read).</summary>
         public bool CornersInRange()
         {
-            int positions = _positions.Count, texCoords = _texCoords.Count / 2, normals = _normals.Count;
+            int positions = _positions.Count, texCoords = TexCoordCount, normals = NormalCount;
+            if (_positionsOnly)
+            {
+                if (_largestT >= texCoords || _largestN >= normals) return false;
+                for (int c = 0; c < _cornerP.Count; c++)
+                    if (_cornerP[c] >= positions) return false;
+                return true;
+            }
             for (int c = 0; c < _cornerP.Count; c++)
                 if (_cornerP[c] >= positions || _cornerT[c] >= texCoords || _cornerN[c] >= normals) return false;
             return true;
@@ -73,18 +91,29 @@ namespace ExpressionBasis.Meshes
         };
 
         public int PositionCount => _positions.Count;
-        public int TexCoordCount => _texCoords.Count / 2;
-        public int NormalCount => _normals.Count;
+        public int TexCoordCount => _positionsOnly ? _texCoordCount : _texCoords.Count / 2;
+        public int NormalCount => _positionsOnly ? _normalCount : _normals.Count;
 
         public void AddPosition(Vec3 p) => _positions.Add(p);
-        public void AddTexCoord(double u, double v) { _texCoords.Add(u); _texCoords.Add(v); }
-        public void AddNormal(Vec3 n) => _normals.Add(n);
+
+        public void AddTexCoord(double u, double v)
+        {
+            if (_positionsOnly) { _texCoordCount++; return; }
+            _texCoords.Add(u); _texCoords.Add(v);
+        }
+
+        public void AddNormal(Vec3 n)
+        {
+            if (_positionsOnly) { _normalCount++; return; }
+            _normals.Add(n);
+        }
 
         /// <summary>Materials are told apart by the name as read (bytes that were not UTF-8 kept,
         /// see IO.RawUtf8) and listed in <see cref="ObjMesh.Materials"/> as valid Unicode (each such
         /// byte U+FFFD), since those names go into glTF and Unity.</summary>
         public void UseMaterial(string name)
         {
+            if (_positionsOnly) return;
             if (!_materialIndex.TryGetValue(name, out int i))
             {
                 i = _materials.Count;
@@ -96,6 +125,7 @@ namespace ExpressionBasis.Meshes
 
         public void UseGroup(string name)
         {
+            if (_positionsOnly) return;
             if (name.Length == 0) { _currentGroup = -1; return; }
             if (!_groupIndex.TryGetValue(name, out int i))
             {
@@ -120,11 +150,22 @@ namespace ExpressionBasis.Meshes
             _faceGroup.Add(_currentGroup);
         }
 
-        public void AddCorner(int p, int t, int n) { _cornerP.Add(p); _cornerT.Add(t); _cornerN.Add(n); }
+        public void AddCorner(int p, int t, int n)
+        {
+            _cornerP.Add(p);
+            if (_positionsOnly)
+            {
+                if (t > _largestT) _largestT = t;
+                if (n > _largestN) _largestN = n;
+                return;
+            }
+            _cornerT.Add(t); _cornerN.Add(n);
+        }
 
         public void EndFace(int line)
         {
             _faceStart.Add(_cornerP.Count);
+            if (_positionsOnly) return;
             _faceLine.Add(line);
             _faceMaterial.Add(_currentMaterial);
             _faceGroup.Add(_currentGroup);
