@@ -35,17 +35,21 @@ namespace ExpressionBasis.Meshes
 
         /// <summary>The median length of the faces' edges (each polygon's sides, shared edges
         /// counted from both faces), leaving out zero lengths; 0 when every edge has length 0.</summary>
-        public static double MedianEdgeLength(ObjMesh mesh)
+        public static double MedianEdgeLength(ObjMesh mesh) =>
+            MedianEdgeLength(mesh.Positions, mesh.FaceStart, mesh.FaceCount, mesh.CornerPosition);
+
+        /// <summary>The same over faces given as arrays (<paramref name="faceStart"/> holds
+        /// <paramref name="faceCount"/> + 1 entries; the arrays may be longer).</summary>
+        static double MedianEdgeLength(Vec3[] p, int[] faceStart, int faceCount, int[] corner)
         {
-            var p = mesh.Positions;
-            var lengths = new double[mesh.CornerPosition.Length];
+            var lengths = new double[faceStart[faceCount]];
             int n = 0;
-            for (int f = 0; f < mesh.FaceCount; f++)
+            for (int f = 0; f < faceCount; f++)
             {
-                int a = mesh.FaceStart[f], e = mesh.FaceStart[f + 1];
+                int a = faceStart[f], e = faceStart[f + 1];
                 for (int c = a; c < e; c++)
                 {
-                    double l = Distance(p[mesh.CornerPosition[c]], p[mesh.CornerPosition[c + 1 < e ? c + 1 : a]]);
+                    double l = Distance(p[corner[c]], p[corner[c + 1 < e ? c + 1 : a]]);
                     if (l > 0) lengths[n++] = l;
                 }
             }
@@ -56,29 +60,46 @@ namespace ExpressionBasis.Meshes
         /// out of range; <paramref name="lines"/>[i] is vertex i's line in <paramref name="file"/>.</summary>
         internal static void Check(ObjMesh mesh, string file, IReadOnlyList<int> lines)
         {
-            var p = mesh.Positions;
+            string problem = FirstProblem(mesh.Positions, mesh.FaceStart, mesh.FaceCount, mesh.CornerPosition, out int vertex);
+            if (problem != null) throw new ObjFormatException(file, Line(lines, vertex), problem);
+        }
+
+        /// <summary>Whether every coordinate is in range (<see cref="Check"/> would not throw): the
+        /// byte reader's test, which leaves the message and its line to the text path.</summary>
+        internal static bool Within(Vec3[] positions, int[] faceStart, int faceCount, int[] corner) =>
+            FirstProblem(positions, faceStart, faceCount, corner, out _) == null;
+
+        internal static bool Within(ObjMesh mesh) => Within(mesh.Positions, mesh.FaceStart, mesh.FaceCount, mesh.CornerPosition);
+
+        /// <summary>What is wrong with the first vertex (in file order) out of range, and which
+        /// vertex it is; null where every one is in range.</summary>
+        static string FirstProblem(Vec3[] p, int[] faceStart, int faceCount, int[] corner, out int vertex)
+        {
             double largest = 0;
             for (int i = 0; i < p.Length; i++)
             {
                 double c = Largest(p[i]);
+                vertex = i;
                 if (Math.Abs(c) > MaxMagnitude)
-                    throw new ObjFormatException(file, Line(lines, i),
-                        $"vertex coordinate {Format(c)} is beyond ±1e100: more than the solve can carry (it multiplies coordinates, which would overflow)");
+                    return $"vertex coordinate {Format(c)} is beyond ±1e100: more than the solve can carry (it multiplies coordinates, which would overflow)";
                 if (Math.Abs(c) > largest) largest = Math.Abs(c);
             }
-            if (SurelyWithinEdgeRatio(mesh, largest)) return;
-            double median = MedianEdgeLength(mesh);
-            if (median == 0) return;
+            vertex = -1;
+            if (SurelyWithinEdgeRatio(p, faceStart, faceCount, corner, largest)) return null;
+            double median = MedianEdgeLength(p, faceStart, faceCount, corner);
+            if (median == 0) return null;
             double limit = MaxEdgeRatio * median;
             for (int i = 0; i < p.Length; i++)
             {
                 double c = Largest(p[i]);
+                vertex = i;
                 if (Math.Abs(c) > limit)
-                    throw new ObjFormatException(file, Line(lines, i),
-                        $"vertex coordinate {Format(c)} is {(Math.Abs(c) / median).ToString("G3", CultureInfo.InvariantCulture)} times the mesh's median edge length " +
-                        $"({median.ToString("G6", CultureInfo.InvariantCulture)}); the solve carries coordinates up to 1e15 times it, where a double still resolves an edge: " +
-                        "is this vertex misplaced, or the unit wrong?");
+                    return $"vertex coordinate {Format(c)} is {(Math.Abs(c) / median).ToString("G3", CultureInfo.InvariantCulture)} times the mesh's median edge length " +
+                           $"({median.ToString("G6", CultureInfo.InvariantCulture)}); the solve carries coordinates up to 1e15 times it, where a double still resolves an edge: " +
+                           "is this vertex misplaced, or the unit wrong?";
             }
+            vertex = -1;
+            return null;
         }
 
         /// <summary>
@@ -90,16 +111,13 @@ namespace ExpressionBasis.Meshes
         /// is near or over the limit, or so small that squares underflow) it says false and the
         /// exact median decides, as before.
         /// </summary>
-        static bool SurelyWithinEdgeRatio(ObjMesh mesh, double largest)
+        static bool SurelyWithinEdgeRatio(Vec3[] p, int[] start, int faceCount, int[] corner, double largest)
         {
             double bound = largest / MaxEdgeRatio * (1 + 1e-9); // MaxEdgeRatio × bound rounds to ≥ largest
             if (!(bound > 1e-140)) return false; // bound² and the edges' squares could underflow
             double below = bound * bound * (1 + 1e-6);
-            var p = mesh.Positions;
-            var start = mesh.FaceStart;
-            var corner = mesh.CornerPosition;
             int nonzero = 0, shorter = 0;
-            for (int f = 0; f + 1 < start.Length; f++)
+            for (int f = 0; f < faceCount; f++)
             {
                 int a = start[f], e = start[f + 1];
                 for (int c = a; c < e; c++)

@@ -21,18 +21,16 @@ namespace ExpressionBasis.Meshes
     {
         const byte Space = (byte)' ', Tab = (byte)'\t', FormFeed = 0x0C, Lf = (byte)'\n', Cr = (byte)'\r';
 
-        /// <summary>The mesh in <paramref name="bytes"/>[start, start + length), or null where the
-        /// text path must read it. <paramref name="positionLines"/> receives each `v` line's number
-        /// (cleared first).</summary>
-        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, List<int> positionLines) =>
-            TryParse(bytes, start, length, name, positionLines, null, false);
+        /// <summary>The mesh in <paramref name="bytes"/>[start, start + length), checked against
+        /// <see cref="CoordinateRange"/>, or null where the text path must read it (also where a
+        /// coordinate is out of range: the text path names its line).</summary>
+        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name) =>
+            TryParse(bytes, start, length, name, null, false);
 
         /// <param name="builder">A builder to reuse (cleared first), or null for a new one.</param>
-        /// <param name="positionsOnly">Build only <see cref="ObjMeshBuilder.BuildPositionsAndFaces"/>.</param>
-        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, List<int> positionLines,
-                                       ObjMeshBuilder builder, bool positionsOnly)
+        /// <param name="positionsOnly">A mesh with only its name and positions (a source expression's read).</param>
+        public static ObjMesh TryParse(byte[] bytes, int start, int length, string name, ObjMeshBuilder builder, bool positionsOnly)
         {
-            positionLines.Clear();
             // About 40 bytes a statement in exported OBJ files: enough room that the lists rarely grow.
             var b = builder ?? new ObjMeshBuilder(name, length / 40);
             b.Clear(name, positionsOnly);
@@ -43,11 +41,17 @@ namespace ExpressionBasis.Meshes
             while (pos < end)
             {
                 lineNo++;
-                if (!ParseLine(bytes, pos, ref pos, end, lineNo, b, positionLines)) return null;
+                if (!ParseLine(bytes, pos, ref pos, end, lineNo, b)) return null;
             }
             // No vertices, no faces, a forward reference past the end: the text path's errors.
             if (b.PositionCount == 0 || b.FaceCount == 0 || !b.CornersInRange()) return null;
-            return positionsOnly ? b.BuildPositionsAndFaces() : b.Build(null);
+            if (positionsOnly)
+            {
+                var positions = b.CheckedPositions();
+                return positions != null ? new ObjMesh { Name = name, Positions = positions } : null;
+            }
+            var mesh = b.Build(null);
+            return CoordinateRange.Within(mesh) ? mesh : null;
         }
 
         static bool IsBlank(byte c) => c == Space || c == Tab || c == FormFeed;
@@ -81,7 +85,7 @@ namespace ExpressionBasis.Meshes
 
         /// <summary>The line at <paramref name="lineStart"/>; <paramref name="next"/> becomes the
         /// next line's start. False where the text path must read the file.</summary>
-        static bool ParseLine(byte[] s, int lineStart, ref int next, int end, int lineNo, ObjMeshBuilder b, List<int> positionLines)
+        static bool ParseLine(byte[] s, int lineStart, ref int next, int end, int lineNo, ObjMeshBuilder b)
         {
             int i = lineStart, stop;
             while (i < end && IsBlank(s[i])) i++;
@@ -100,7 +104,6 @@ namespace ExpressionBasis.Meshes
             {
                 if (!Number(s, ref i, end, out double x) || !Number(s, ref i, end, out double y) || !Number(s, ref i, end, out double z))
                     return false;
-                positionLines.Add(lineNo);
                 b.AddPosition(new Vec3(x, y, z));
             }
             else if (keyLength == 1 && k1 == (byte)'f')

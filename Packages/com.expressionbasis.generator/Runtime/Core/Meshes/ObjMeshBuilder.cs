@@ -12,8 +12,10 @@ namespace ExpressionBasis.Meshes
         readonly List<Vec3> _positions = new List<Vec3>();
         readonly List<double> _texCoords = new List<double>();
         readonly List<Vec3> _normals = new List<Vec3>();
-        readonly List<int> _faceStart = new List<int> { 0 };
-        readonly List<int> _cornerP = new List<int>(), _cornerT = new List<int>(), _cornerN = new List<int>();
+        // Face starts and corners' positions as growing arrays, so that the coordinate check reads
+        // them where they are (a source expression's faces are needed for nothing else).
+        readonly GrowingInts _faceStart = new GrowingInts(16), _cornerP = new GrowingInts(16);
+        readonly List<int> _cornerT = new List<int>(), _cornerN = new List<int>();
         readonly List<int> _faceLine = new List<int>(), _faceMaterial = new List<int>();
         readonly List<string> _materials = new List<string>();
         readonly Dictionary<string, int> _materialIndex = new Dictionary<string, int>();
@@ -23,17 +25,19 @@ namespace ExpressionBasis.Meshes
         readonly Dictionary<string, int> _groupIndex = new Dictionary<string, int>();
         int _currentGroup = -1;
 
-        public ObjMeshBuilder(string name) { _name = name; }
+        public ObjMeshBuilder(string name) { _name = name; _faceStart.Add(0); }
 
         /// <summary><paramref name="statements"/>: about how many vertices and faces to make room for.</summary>
         public ObjMeshBuilder(string name, int statements)
         {
             _name = name;
+            _faceStart.Add(0);
             int n = Math.Max(16, statements);
             _positions.Capacity = n / 2;
             _texCoords.Capacity = n;
-            _faceStart.Capacity = n / 2;
-            _cornerP.Capacity = _cornerT.Capacity = _cornerN.Capacity = 2 * n;
+            _faceStart.Reserve(n / 2);
+            _cornerP.Reserve(2 * n);
+            _cornerT.Capacity = _cornerN.Capacity = 2 * n;
             _faceLine.Capacity = _faceMaterial.Capacity = _faceGroup.Capacity = n / 2;
         }
 
@@ -41,7 +45,7 @@ namespace ExpressionBasis.Meshes
         /// files of one size then allocates them once).</summary>
         public void Clear(string name) => Clear(name, false);
 
-        /// <param name="positionsOnly">Keep only what <see cref="BuildPositionsAndFaces"/> builds:
+        /// <param name="positionsOnly">Keep only what <see cref="CheckedPositions"/> needs:
         /// texture coordinates and normals are counted, corners' texture and normal indices
         /// checked against those counts, and nothing else stored (a source expression's read).</param>
         public void Clear(string name, bool positionsOnly)
@@ -71,24 +75,24 @@ namespace ExpressionBasis.Meshes
             if (_positionsOnly)
             {
                 if (_largestT >= texCoords || _largestN >= normals) return false;
+                var corners = _cornerP.Items;
                 for (int c = 0; c < _cornerP.Count; c++)
-                    if (_cornerP[c] >= positions) return false;
+                    if (corners[c] >= positions) return false;
                 return true;
             }
             for (int c = 0; c < _cornerP.Count; c++)
-                if (_cornerP[c] >= positions || _cornerT[c] >= texCoords || _cornerN[c] >= normals) return false;
+                if (_cornerP.Items[c] >= positions || _cornerT[c] >= texCoords || _cornerN[c] >= normals) return false;
             return true;
         }
 
-        /// <summary>Only what a source expression's read needs (its positions, and the faces'
-        /// corners for the coordinate check): a shape's other arrays would be thrown away.</summary>
-        public ObjMesh BuildPositionsAndFaces() => new ObjMesh
+        /// <summary>Only what a source expression's read needs, its positions, where their
+        /// coordinates are within <see cref="CoordinateRange"/> (checked against the faces as read,
+        /// without building them); null where they are not (the text path then names the line).</summary>
+        public Vec3[] CheckedPositions()
         {
-            Name = _name,
-            Positions = _positions.ToArray(),
-            FaceStart = _faceStart.ToArray(),
-            CornerPosition = _cornerP.ToArray(),
-        };
+            var positions = _positions.ToArray();
+            return CoordinateRange.Within(positions, _faceStart.Items, FaceCount, _cornerP.Items) ? positions : null;
+        }
 
         public int PositionCount => _positions.Count;
         public int TexCoordCount => _positionsOnly ? _texCoordCount : _texCoords.Count / 2;

@@ -60,27 +60,27 @@ namespace ExpressionBasis.Meshes
                     throw new ObjFormatException(path, 0, "cannot be read: " + e.Message);
                 }
                 int offset = length >= 3 && bytes[0] == 0xEF && bytes[1] == 0xBB && bytes[2] == 0xBF ? 3 : 0;
-                var positionLines = new List<int>();
-                // Without the layout, nearly every file takes the byte path; whatever it cannot read
-                // exactly as the text path would (errors included) the text path reads.
+                // Without the layout, nearly every file takes the byte path, which checks the
+                // coordinates too; whatever it cannot read exactly as the text path would (errors
+                // included, and a coordinate out of range, whose line it does not keep) the text path reads.
                 ObjMesh mesh = null;
                 if (!keepLayout)
                 {
                     var builder = buffers?.RentBuilder(length / 40);
-                    try { mesh = ObjByteReader.TryParse(bytes, offset, length - offset, path, positionLines, builder, positionsOnly); }
+                    try { mesh = ObjByteReader.TryParse(bytes, offset, length - offset, path, builder, positionsOnly); }
                     finally { if (builder != null) buffers.Return(builder); }
                 }
                 if (mesh == null)
                 {
-                    positionLines.Clear(); // what the byte path found before it gave up
+                    var positionLines = new List<int>();
                     CheckNotBinary(bytes, length, path);
                     // Bytes that are not UTF-8 (a Latin-1 comment, a Shift-JIS group name) are kept as
                     // RawUtf8's stand-in chars, so the writer gives them back byte for byte.
                     char[] chars = null;
                     int charCount = RawUtf8.Decode(bytes, offset, length - offset, ref chars);
                     mesh = Parse(new ReadOnlyMemory<char>(chars, 0, charCount), path, keepLayout, positionLines);
+                    CoordinateRange.Check(mesh, path, positionLines);
                 }
-                CoordinateRange.Check(mesh, path, positionLines);
                 return mesh;
             }
             finally
