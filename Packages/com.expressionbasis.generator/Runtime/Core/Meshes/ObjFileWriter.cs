@@ -41,45 +41,128 @@ namespace ExpressionBasis.Meshes
             public int Length;      // Verbatim: byte count
         }
 
-        public ObjFileWriter(ObjMesh template)
+        public ObjFileWriter(ObjMesh template) : this(template, 1) { }
+
+        /// <param name="degreeOfParallelism">How many threads may format the template's own vertex
+        /// lines (the run's bound: --threads, else the cores).</param>
+        public ObjFileWriter(ObjMesh template, int degreeOfParallelism)
         {
             _template = template;
             if (template.Layout == null) return; // MeshToString's canonical form, for meshes built in code
-            var verbatim = new MemoryStream();
-            var text = new System.Text.StringBuilder();
+            // Each verbatim line encoded alone, then '\n': the same bytes as encoding the run (an
+            // ASCII '\n' ends whatever a line leaves, a high surrogate without its pair included).
+            var verbatim = new Bytes(1 << 16);
+            int runStart = -1;
             void EndRun()
             {
-                if (text.Length == 0) return;
-                var bytes = RawUtf8.Encoding.GetBytes(text.ToString());
-                _pieces.Add(new Piece { Kind = ObjLineKind.Verbatim, Index = (int)verbatim.Length, Length = bytes.Length });
-                verbatim.Write(bytes, 0, bytes.Length);
-                text.Clear();
+                if (runStart < 0) return;
+                _pieces.Add(new Piece { Kind = ObjLineKind.Verbatim, Index = runStart, Length = verbatim.Count - runStart });
+                runStart = -1;
             }
             _extra = new byte[template.VertexCount][];
             foreach (var line in template.Layout)
             {
-                if (line.Kind == ObjLineKind.Verbatim) { text.Append(line.Text).Append('\n'); continue; }
+                if (line.Kind == ObjLineKind.Verbatim)
+                {
+                    if (runStart < 0) runStart = verbatim.Count;
+                    verbatim.AppendText(line.Text);
+                    verbatim.Append((byte)'\n');
+                    continue;
+                }
                 EndRun();
                 _pieces.Add(new Piece { Kind = line.Kind, Index = line.Index });
                 if (line.Kind == ObjLineKind.Position && line.Text != null)
                     _extra[line.Index] = RawUtf8.Encoding.GetBytes(" " + line.Text);
             }
             EndRun();
-            _verbatim = verbatim.ToArray();
+            _verbatim = verbatim.Items;
 
+            // The template's own vertex lines, in blocks formatted in parallel (80,000 numbers on
+            // the ICT head, before any file can be written), then joined in order.
             var p = template.Positions;
-            _neutralStart = new int[p.Length + 1];
-            var lines = new byte[128];
-            var all = new MemoryStream(p.Length * 40);
-            for (int i = 0; i < p.Length; i++)
+            int blocks = Math.Max(1, Math.Min(degreeOfParallelism, p.Length / 4096));
+            var blockBytes = new Bytes[blocks];
+            var blockStarts = new int[blocks][];
+            void FormatBlock(int k)
             {
-                _neutralStart[i] = (int)all.Length;
-                int n = FormatVector(lines, 0, 'v', p[i]);
-                n = AppendExtraAndNewline(ref lines, n, _extra[i]);
-                all.Write(lines, 0, n);
+                int from = (int)((long)p.Length * k / blocks), to = (int)((long)p.Length * (k + 1) / blocks);
+                var bytes = new Bytes(40 * (to - from) + 256);
+                var starts = new int[to - from];
+                var line = new byte[128];
+                for (int i = from; i < to; i++)
+                {
+                    starts[i - from] = bytes.Count;
+                    int n = FormatVector(line, 0, 'v', p[i]);
+                    n = AppendExtraAndNewline(ref line, n, _extra[i]);
+                    bytes.Append(line, n);
+                }
+                blockBytes[k] = bytes;
+                blockStarts[k] = starts;
             }
-            _neutralStart[p.Length] = (int)all.Length;
-            _neutralLines = all.ToArray();
+            if (blocks == 1) FormatBlock(0);
+            else System.Threading.Tasks.Parallel.For(0, blocks, new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = degreeOfParallelism }, FormatBlock);
+            _neutralStart = new int[p.Length + 1];
+            int total = 0;
+            foreach (var bytes in blockBytes) total += bytes.Count;
+            _neutralLines = new byte[total];
+            int at = 0, vertex = 0;
+            for (int k = 0; k < blocks; k++)
+            {
+                foreach (int start in blockStarts[k]) _neutralStart[vertex++] = at + start;
+                Buffer.BlockCopy(blockBytes[k].Items, 0, _neutralLines, at, blockBytes[k].Count);
+                at += blockBytes[k].Count;
+            }
+            _neutralStart[p.Length] = at;
+        }
+
+        /// <summary>A growing byte array (MemoryStream's bookkeeping, without the stream).</summary>
+        sealed class Bytes
+        {
+            public byte[] Items;
+            public int Count;
+
+            public Bytes(int capacity) { Items = new byte[Math.Max(16, capacity)]; }
+
+            void Room(int more)
+            {
+                if (Count + more <= Items.Length) return;
+                Array.Resize(ref Items, Math.Max(Count + more, 2 * Items.Length));
+            }
+
+            public void Append(byte b)
+            {
+                Room(1);
+                Items[Count++] = b;
+            }
+
+            public void Append(byte[] source, int length)
+            {
+                Room(length);
+                Buffer.BlockCopy(source, 0, Items, Count, length);
+                Count += length;
+            }
+
+            /// <summary>The text as <see cref="RawUtf8.Encoding"/> encodes it; ASCII (nearly every
+            /// line of an OBJ file) copied char for char.</summary>
+            public void AppendText(string text)
+            {
+                Room(text.Length);
+                for (int i = 0; i < text.Length; i++)
+                {
+                    char c = text[i];
+                    if (c >= 0x80)
+                    {
+                        // Not ASCII: this line through the encoder (raw bytes, surrogate pairs).
+                        var encoded = RawUtf8.Encoding.GetBytes(text);
+                        Room(encoded.Length);
+                        Buffer.BlockCopy(encoded, 0, Items, Count, encoded.Length);
+                        Count += encoded.Length;
+                        return;
+                    }
+                }
+                for (int i = 0; i < text.Length; i++) Items[Count + i] = (byte)text[i];
+                Count += text.Length;
+            }
         }
 
         /// <summary>Writes the template with <paramref name="positions"/> to <paramref name="stream"/>.</summary>

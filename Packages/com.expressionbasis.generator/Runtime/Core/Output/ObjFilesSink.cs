@@ -31,8 +31,9 @@ namespace ExpressionBasis.Output
             var target = r.Target;
             var shapes = r.Transfer.Shapes;
             // The template's text once for all files (ObjFileWriter: the same bytes as MeshToString's).
-            var writer = new ObjFileWriter(target);
-            Parallel.For(0, _files.Count, new ParallelOptions { MaxDegreeOfParallelism = r.Request.Transfer.DegreeOfParallelism }, i =>
+            int threads = r.Request.Transfer.DegreeOfParallelism;
+            var writer = new ObjFileWriter(target, threads);
+            Parallel.For(0, _files.Count, new ParallelOptions { MaxDegreeOfParallelism = threads }, i =>
                 AtomicFile.WriteStream(_files[i], stream => writer.Write(stream, shapes[i])));
         }
     }

@@ -55,7 +55,7 @@ namespace ExpressionBasis.Tests.Meshes
             // Comments (one not UTF-8), extras after x y z, normals, CRLF and lone-CR line ends, groups, quads.
             var text = Encoding.UTF8.GetBytes("# \u00e9t\u00e9 caf\u00e9\r\nmtllib m.mtl\r\no thing\nv 0 0 0 1.0\nv 1 0 0\nv 1 1 0 0.5 0.5 0.5\r" +
                                               "v 0 1 0.5\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nvn 0 0 -1\ng group\nusemtl skin\ns 1\n" +
-                                              "f 1/1/1 2/2/1 3/3/1 4/4/2\n# between\nf -4/-4/-1 -2/-2/-1 -1/-1/-1\n");
+                                              "f 1/1/1 2/2/1 3/3/1 4/4/2\n# between \U0001F600 (a surrogate pair)\nf -4/-4/-1 -2/-2/-1 -1/-1/-1\n");
             text[3] = 0xE9; // Latin-1 'é' in the comment: kept byte for byte
             using (var folder = new TempFolder())
             {
@@ -91,13 +91,17 @@ namespace ExpressionBasis.Tests.Meshes
         static void AssertSameBytes(ObjMesh template, IReadOnlyList<Vec3> positions)
         {
             var expected = RawUtf8.Encoding.GetBytes(MeshToString.Write(template, positions));
-            var stream = new MemoryStream();
-            new ObjFileWriter(template).Write(stream, positions);
-            var actual = stream.ToArray();
-            int first = 0;
-            while (first < Math.Min(expected.Length, actual.Length) && expected[first] == actual[first]) first++;
-            Assert.That(first, Is.EqualTo(Math.Max(expected.Length, actual.Length)),
-                $"first difference at byte {first} of {expected.Length} (ours {actual.Length})");
+            // One thread, and several formatting the template's lines in blocks (joined in order).
+            foreach (int threads in new[] { 1, 3 })
+            {
+                var stream = new MemoryStream();
+                new ObjFileWriter(template, threads).Write(stream, positions);
+                var actual = stream.ToArray();
+                int first = 0;
+                while (first < Math.Min(expected.Length, actual.Length) && expected[first] == actual[first]) first++;
+                Assert.That(first, Is.EqualTo(Math.Max(expected.Length, actual.Length)),
+                    $"{threads} threads: first difference at byte {first} of {expected.Length} (ours {actual.Length})");
+            }
         }
     }
 }
