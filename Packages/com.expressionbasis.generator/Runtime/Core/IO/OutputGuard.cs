@@ -18,12 +18,20 @@ namespace ExpressionBasis.IO
                 throw refuse($"--out {outputFolder} is a file; it must be a folder (created if missing)");
             var inputs = new List<string>(inputFiles);
             var outputs = new List<string>(outputFiles);
+            // Each input's full path once (AtomicFile.SamePath's spelling), the first input of each
+            // kept, rather than both paths of every output-input pair (57 × 59 on the ICT head).
+            var comparer = Path.DirectorySeparatorChar == '\\' ? StringComparer.OrdinalIgnoreCase : StringComparer.Ordinal;
+            var inputByPath = new Dictionary<string, string>(comparer);
+            foreach (var input in inputs)
+            {
+                var full = Path.GetFullPath(input).TrimEnd(Path.DirectorySeparatorChar);
+                if (!inputByPath.ContainsKey(full)) inputByPath.Add(full, input);
+            }
             foreach (var output in outputs)
             {
                 if (Directory.Exists(output)) throw refuse($"output {output} is a folder; a file is to be written there");
-                foreach (var input in inputs)
-                    if (AtomicFile.SamePath(output, input))
-                        throw refuse($"output {output} would overwrite the input {input}; choose another output");
+                if (inputByPath.TryGetValue(Path.GetFullPath(output).TrimEnd(Path.DirectorySeparatorChar), out var input))
+                    throw refuse($"output {output} would overwrite the input {input}; choose another output");
             }
             foreach (var output in outputs) CheckFolderCanBeMade(output, refuse);
             // A folder reached through a link has another spelling: probe for it. A file created
