@@ -228,7 +228,7 @@ namespace ExpressionBasis.Meshes
         {
             while (i < end && IsBlank(s[i])) i++;
             int a = i;
-            if (TryParseFast(s, ref i, end, out value) && (i == end || s[i] <= Space)) return true; // finite: ≤ 15 digits × 10^±22
+            if (TryParseFast(s, ref i, end, out value) && (i == end || s[i] <= Space)) return true; // finite: ≤ 2^53 × 10^22
             i = a;
             while (i < end && s[i] > Space) i++;
             int n = i - a;
@@ -257,7 +257,7 @@ namespace ExpressionBasis.Meshes
             for (; i < n && (uint)(s[i] - '0') <= 9; i++, digits++)
             {
                 if (mantissa == 0 && s[i] == (byte)'0') continue;
-                if (++significant > 15) return false;
+                if (++significant > 16) return false;
                 mantissa = mantissa * 10 + (ulong)(s[i] - '0');
             }
             if (i < n && s[i] == (byte)'.')
@@ -266,7 +266,7 @@ namespace ExpressionBasis.Meshes
                 {
                     exponent--;
                     if (mantissa == 0 && s[i] == (byte)'0') continue;
-                    if (++significant > 15) return false;
+                    if (++significant > 16) return false;
                     mantissa = mantissa * 10 + (ulong)(s[i] - '0');
                 }
             }

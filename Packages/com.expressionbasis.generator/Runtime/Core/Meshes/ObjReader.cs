@@ -297,10 +297,12 @@ namespace ExpressionBasis.Meshes
         };
 
         /// <summary>
-        /// Clinger's fast path: a decimal with at most 15 significant digits and a power of ten
-        /// within 10^±22 is m × 10^e or m / 10^−e, one correctly rounded IEEE operation on two exact
-        /// doubles, hence exactly what double.Parse returns. Everything else (more digits, other
-        /// syntax, errors) goes to double.Parse. Reading the ICT head's 59 files is mostly this.
+        /// Clinger's fast path: a decimal whose significant digits make an integer m ≤ 2^53 (so at
+        /// most 16 digits; exact as a double) and a power of ten within 10^±22 (exact too) is
+        /// m × 10^e or m / 10^−e, one correctly rounded IEEE operation on two exact doubles, hence
+        /// exactly what double.Parse returns. Everything else (more digits, other syntax, errors)
+        /// goes to double.Parse. Reading the ICT head's 59 files is mostly this; a file our writer
+        /// wrote (shortest round-trip, 16–17 digits) is about half this.
         /// </summary>
         internal static bool TryParseFast(ReadOnlySpan<char> s, out double value)
         {
@@ -313,7 +315,7 @@ namespace ExpressionBasis.Meshes
             for (; i < n && (uint)(s[i] - '0') <= 9; i++, digits++)
             {
                 if (mantissa == 0 && s[i] == '0') continue;
-                if (++significant > 15) return false;
+                if (++significant > 16) return false;
                 mantissa = mantissa * 10 + (ulong)(s[i] - '0');
             }
             if (i < n && s[i] == '.')
@@ -322,7 +324,7 @@ namespace ExpressionBasis.Meshes
                 {
                     exponent--;
                     if (mantissa == 0 && s[i] == '0') continue;
-                    if (++significant > 15) return false;
+                    if (++significant > 16) return false;
                     mantissa = mantissa * 10 + (ulong)(s[i] - '0');
                 }
             }
@@ -349,6 +351,7 @@ namespace ExpressionBasis.Meshes
         internal static bool FastValue(ulong mantissa, int exponent, bool negative, out double value)
         {
             value = 0;
+            if (mantissa > 1UL << 53) return false; // 16 digits may not be exact as a double
             double m = mantissa;
             if (mantissa == 0) value = 0;
             else if (exponent == 0) value = m;
