@@ -33,6 +33,7 @@ namespace ExpressionBasis.Meshes
         readonly byte[] _neutralLines;
         readonly int[] _neutralStart;
         readonly byte[][] _extra;
+        readonly Stack<byte[]> _buffers = new Stack<byte[]>();
 
         struct Piece
         {
@@ -183,57 +184,66 @@ namespace ExpressionBasis.Meshes
             }
             var normals = template.Normals.Length > 0 ? MeshToString.RecomputeNormals(template, positions) : template.Normals;
             var neutral = template.Positions;
-            var buffer = new byte[1 << 16];
-            int at = 0;
-            foreach (var piece in _pieces)
+            // A buffer from this writer's own pool (as many as write at once, never one per thread
+            // the pool ever ran), larger than the file stream's, so that each block goes to the
+            // file directly rather than through a second copy.
+            byte[] rented;
+            lock (_buffers) rented = _buffers.Count > 0 ? _buffers.Pop() : new byte[1 << 18];
+            var buffer = rented; // AppendExtraAndNewline may swap in a larger one for a very long extra
+            try
             {
-                if (buffer.Length - at < 256) { stream.Write(buffer, 0, at); at = 0; }
-                switch (piece.Kind)
+                int at = 0;
+                foreach (var piece in _pieces)
                 {
-                    case ObjLineKind.Verbatim:
-                        if (piece.Length > buffer.Length - at)
-                        {
-                            stream.Write(buffer, 0, at);
-                            at = 0;
-                            stream.Write(_verbatim, piece.Index, piece.Length);
-                        }
-                        else
-                        {
-                            Buffer.BlockCopy(_verbatim, piece.Index, buffer, at, piece.Length);
-                            at += piece.Length;
-                        }
-                        break;
-                    case ObjLineKind.Position:
+                    if (buffer.Length - at < 256) { stream.Write(buffer, 0, at); at = 0; }
+                    switch (piece.Kind)
                     {
-                        int v = piece.Index;
-                        var p = positions[v];
-                        var q = neutral[v];
-                        // Bitwise: -0 and 0 print alike, but only an identical double is sure to print alike.
-                        if (BitConverter.DoubleToInt64Bits(p.X) == BitConverter.DoubleToInt64Bits(q.X) &&
-                            BitConverter.DoubleToInt64Bits(p.Y) == BitConverter.DoubleToInt64Bits(q.Y) &&
-                            BitConverter.DoubleToInt64Bits(p.Z) == BitConverter.DoubleToInt64Bits(q.Z))
+                        case ObjLineKind.Verbatim:
+                            if (piece.Length > buffer.Length - at)
+                            {
+                                stream.Write(buffer, 0, at);
+                                at = 0;
+                                stream.Write(_verbatim, piece.Index, piece.Length);
+                            }
+                            else
+                            {
+                                Buffer.BlockCopy(_verbatim, piece.Index, buffer, at, piece.Length);
+                                at += piece.Length;
+                            }
+                            break;
+                        case ObjLineKind.Position:
                         {
-                            int start = _neutralStart[v], length = _neutralStart[v + 1] - start;
-                            if (length > buffer.Length - at) { stream.Write(buffer, 0, at); at = 0; }
-                            if (length > buffer.Length) stream.Write(_neutralLines, start, length);
-                            else { Buffer.BlockCopy(_neutralLines, start, buffer, at, length); at += length; }
+                            int v = piece.Index;
+                            var p = positions[v];
+                            var q = neutral[v];
+                            // Bitwise: -0 and 0 print alike, but only an identical double is sure to print alike.
+                            if (BitConverter.DoubleToInt64Bits(p.X) == BitConverter.DoubleToInt64Bits(q.X) &&
+                                BitConverter.DoubleToInt64Bits(p.Y) == BitConverter.DoubleToInt64Bits(q.Y) &&
+                                BitConverter.DoubleToInt64Bits(p.Z) == BitConverter.DoubleToInt64Bits(q.Z))
+                            {
+                                int start = _neutralStart[v], length = _neutralStart[v + 1] - start;
+                                if (length > buffer.Length - at) { stream.Write(buffer, 0, at); at = 0; }
+                                if (length > buffer.Length) stream.Write(_neutralLines, start, length);
+                                else { Buffer.BlockCopy(_neutralLines, start, buffer, at, length); at += length; }
+                            }
+                            else
+                            {
+                                at = FormatVector(buffer, at, 'v', p);
+                                var extra = _extra[v];
+                                if (extra != null && extra.Length + 1 > buffer.Length - at) { stream.Write(buffer, 0, at); at = 0; }
+                                at = AppendExtraAndNewline(ref buffer, at, extra);
+                            }
+                            break;
                         }
-                        else
-                        {
-                            at = FormatVector(buffer, at, 'v', p);
-                            var extra = _extra[v];
-                            if (extra != null && extra.Length + 1 > buffer.Length - at) { stream.Write(buffer, 0, at); at = 0; }
-                            at = AppendExtraAndNewline(ref buffer, at, extra);
-                        }
-                        break;
+                        default: // Normal
+                            at = FormatVector(buffer, at, 'n', normals[piece.Index]);
+                            buffer[at++] = (byte)'\n';
+                            break;
                     }
-                    default: // Normal
-                        at = FormatVector(buffer, at, 'n', normals[piece.Index]);
-                        buffer[at++] = (byte)'\n';
-                        break;
                 }
+                stream.Write(buffer, 0, at);
             }
-            stream.Write(buffer, 0, at);
+            finally { lock (_buffers) _buffers.Push(rented); }
         }
 
         /// <summary>"v x y z" (or "vn x y z") at <paramref name="at"/>; needs 3 × 32 + 4 bytes free.</summary>
