@@ -142,6 +142,14 @@ locality off, each alone and both.
                                  $"{(gradientBytes - outputs) / 1e6:F1} MB else (per worker: {request.Transfer.DegreeOfParallelism} × {job.SourceNeutral.TriangleCount} gradients = " +
                                  $"{request.Transfer.DegreeOfParallelism * job.SourceNeutral.TriangleCount * 72L / 1e6:F1} MB)");
             }
+            // The text phases as throughput (the issue's yardstick: about 550 MB/s of OBJ over both
+            // cores), and the machine's load, which every figure here depends on.
+            long inBytes = new FileInfo(options.SourceNeutral).Length + new FileInfo(options.TargetNeutral).Length + job.Request.ShapeFiles.Sum(f => new FileInfo(f).Length);
+            long outBytes = job.WrittenFiles.Where(File.Exists).Sum(f => new FileInfo(f).Length);
+            output.WriteLine($"read: {job.Request.ShapeFiles.Count + 2} OBJ files, {inBytes / 1e6:F0} MB, {inBytes / 1e6 / Math.Max(Get("read"), 1e-9):F0} MB/s; " +
+                             $"write: {job.WrittenFiles.Count} files, {outBytes / 1e6:F0} MB, {outBytes / 1e6 / Math.Max(Get("write"), 1e-9):F0} MB/s");
+            if (File.Exists("/proc/loadavg"))
+                output.WriteLine($"load average (1, 5, 15 min): {string.Join(" ", File.ReadAllText("/proc/loadavg").Split(' ').Take(3))} on {Environment.ProcessorCount} cores");
             double linear = Get("gradient operator") + Get("factorization") + Get("source gradients") + Get("solve");
             output.WriteLine($"operator + factorization + right-hand sides + solve: {linear:F3} s");
             output.WriteLine($"whole generate (read, solve, write): {wall.Elapsed.TotalSeconds:F3} s");
