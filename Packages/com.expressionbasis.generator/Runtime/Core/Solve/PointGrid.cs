@@ -9,7 +9,9 @@ namespace ExpressionBasis.Solve
     /// buckets, and each bucket's points stored contiguously (index and position), so a query
     /// reads 27 short runs of memory. Written here because the contact search builds one per
     /// shape over every vertex and tests hundreds of neighbours per vertex; a dictionary of lists
-    /// cost more than the contact test itself (issue 8's speed goal). Points of another cell that
+    /// cost more than the contact test itself (issue 8's speed goal). Buckets that also carried
+    /// the box of their points' displacements, to skip regions that move alike, were tried and
+    /// measured no faster (0.83× on the ICT head onto a face). Points of another cell that
     /// share a bucket are returned too; the caller's distance test drops them.
     /// </summary>
     public sealed class PointGrid
