@@ -74,8 +74,9 @@ namespace ExpressionBasis.Cli
         static void WriteRounds(MeshCorrespondence c, TextWriter output)
         {
             foreach (var r in c.Rounds)
-                output.WriteLine($"    round w_C {r.ClosestPointWeight,6:G}: {r.Seconds:F3} s, {r.ClosestPointCount} closest points, fit distance mean {r.MeanDistance:E2}");
+                output.WriteLine($"    round w_C {r.ClosestPointWeight,6:G}: {r.Seconds:F3} s (closest points {r.ClosestPointSeconds:F3}, factor and solve {r.SolveSeconds:F3}), {r.ClosestPointCount} closest points, fit distance mean {r.MeanDistance:E2}");
             output.WriteLine($"    rounds {c.Rounds.Sum(r => r.Seconds):F3} s in all");
+            output.WriteLine("    " + string.Join(", ", c.Timings.Select(kv => $"{kv.Key} {kv.Value:F3} s")));
         }
 
         /// <summary>Operator, factorization, right-hand sides and solve (not the measuring): the

@@ -49,5 +49,9 @@ namespace ExpressionBasis.Correspondence
         public double MaxDistance { get; set; }
         public int ClosestPointCount { get; set; }
         public double Seconds { get; set; }
+        /// <summary>Of <see cref="Seconds"/>: finding the closest points (and adding their terms).</summary>
+        public double ClosestPointSeconds { get; set; }
+        /// <summary>Of <see cref="Seconds"/>: the numeric factorization and the solve.</summary>
+        public double SolveSeconds { get; set; }
     }
 }

@@ -27,6 +27,8 @@ namespace ExpressionBasis.Correspondence
             public Vec3[] Deformed { get; set; }
             public SimilarityTransform Alignment { get; set; }
             public List<CorrespondenceRound> Rounds { get; } = new List<CorrespondenceRound>();
+            /// <summary>Before the rounds: alignment, the constant terms, the symbolic analysis, the target's tree.</summary>
+            public double SetupSeconds { get; set; }
         }
 
         public static Result Deform(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
@@ -35,6 +37,7 @@ namespace ExpressionBasis.Correspondence
                                     bool[] use = null, TriangleTree targetTree = null)
         {
             options ??= new CorrespondenceOptions();
+            var setupClock = Stopwatch.StartNew();
             var result = new Result();
             double targetDiagonal = Bounds.Diagonal(target);
             double sourceDiagonal = Bounds.Diagonal(source);
@@ -72,9 +75,9 @@ namespace ExpressionBasis.Correspondence
             var coefficients = new Vec3[4 * m];
             for (int t = 0; t < m; t++)
                 if (valid[t]) Array.Copy(frames.OperatorRows(t), 0, coefficients, 4 * t, 4);
-            var asm = ConstantTerms(sourceTriangles, valid, fourth, coefficients, neighbours, column, size, fixedValue, options);
-            var a0 = asm.Matrix();
-            var diagonal = LeastSquaresAssembler.DiagonalPositions(a0);
+            var terms = new CorrespondenceTerms(sourceTriangles, valid, fourth, coefficients, neighbours, column, size, fixedValue, options);
+            var a0 = terms.Matrix;
+            var diagonal = terms.Diagonal;
             // The rounds change only diagonal values: one ordering and symbolic analysis for all.
             var symbolic = new CholeskySymbolic(a0);
             var block = new double[3 * size];
@@ -85,6 +88,7 @@ namespace ExpressionBasis.Correspondence
             var pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
             var deformed = (Vec3[])aligned.Clone();
             for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
+            result.SetupSeconds = setupClock.Elapsed.TotalSeconds;
             var x = new Vec3[unknowns]; // each round's solution: vertices, then fourth vertices
 
             // The first round has no closest points. With no marker held, its minimiser is the aligned
@@ -98,9 +102,9 @@ namespace ExpressionBasis.Correspondence
                 var clock = Stopwatch.StartNew();
                 double w = wc / (edge * edge);
                 var a = a0.Clone(true);
-                var rx = (double[])asm.Rx.Clone();
-                var ry = (double[])asm.Ry.Clone();
-                var rz = (double[])asm.Rz.Clone();
+                var rx = (double[])terms.Rx.Clone();
+                var ry = (double[])terms.Ry.Clone();
+                var rz = (double[])terms.Rz.Clone();
                 var closest = new Vec3[n];
                 var hasClosest = new bool[n];
                 int count = 0;
@@ -133,6 +137,7 @@ namespace ExpressionBasis.Correspondence
                 }
                 // The rest term adds to the diagonal only: the analysed pattern still holds.
                 if (options.RestWeight > 0) AddRest(a, diagonal, rx, ry, rz, column, aligned, options.RestWeight / (edge * edge));
+                double closestSeconds = clock.Elapsed.TotalSeconds;
                 CholeskyFactor factor;
                 try { factor = new CholeskyFactor(symbolic, a); }
                 catch (NotPositiveDefiniteException e)
@@ -153,58 +158,17 @@ namespace ExpressionBasis.Correspondence
                 }
                 for (int v = 0; v < n; v++) deformed[v] = x[v];
 
+                double solvedSeconds = clock.Elapsed.TotalSeconds;
                 var round = Measure(x, n, m, sourceTriangles, fourth, coefficients, neighbours, options, wc, w, closest, hasClosest, targetTree, targetDiagonal, inTriangle, parallel);
                 round.ClosestPointCount = count;
                 round.Seconds = clock.Elapsed.TotalSeconds;
+                round.ClosestPointSeconds = closestSeconds;
+                round.SolveSeconds = solvedSeconds - closestSeconds;
                 result.Rounds.Add(round);
                 progress?.Invoke(round);
             }
             result.Deformed = deformed;
             return result;
-        }
-
-        /// <summary>
-        /// w_I E_I + w_S E_S as least-squares rows. Row d of a triangle's equations is column d of
-        /// its T = Σₖ cₖ[d] xₖ, per coordinate, so the identity row d for coordinate c has the
-        /// right-hand side δ_cd and the smoothness rows T_i − T_j have zero.
-        /// </summary>
-        static LeastSquaresAssembler ConstantTerms(int[] tri, bool[] valid, int[] fourth, Vec3[] coefficients, List<(int, int)> neighbours,
-                                                   int[] column, int size, Vec3[] fixedValue, CorrespondenceOptions options)
-        {
-            int m = valid.Length;
-            var asm = new LeastSquaresAssembler(column, size, fixedValue, 64 * neighbours.Count + 16 * m + size);
-            var idx = new int[8];
-            var coef = new double[8];
-            void Corners(int t, int offset)
-            {
-                idx[offset] = tri[3 * t];
-                idx[offset + 1] = tri[3 * t + 1];
-                idx[offset + 2] = tri[3 * t + 2];
-                idx[offset + 3] = fourth[t];
-            }
-            for (int t = 0; t < m; t++)
-            {
-                if (!valid[t]) continue;
-                Corners(t, 0);
-                for (int d = 0; d < 3; d++)
-                {
-                    for (int k = 0; k < 4; k++) coef[k] = coefficients[4 * t + k][d];
-                    var rhs = d == 0 ? new Vec3(1, 0, 0) : d == 1 ? new Vec3(0, 1, 0) : new Vec3(0, 0, 1);
-                    asm.AddRow(idx, coef, 4, rhs, options.IdentityWeight);
-                }
-            }
-            foreach (var (i, j) in neighbours)
-            {
-                Corners(i, 0);
-                Corners(j, 4);
-                for (int d = 0; d < 3; d++)
-                {
-                    for (int k = 0; k < 4; k++) { coef[k] = coefficients[4 * i + k][d]; coef[4 + k] = -coefficients[4 * j + k][d]; }
-                    asm.AddRow(idx, coef, 8, Vec3.Zero, options.SmoothnessWeight);
-                }
-            }
-            asm.AddDiagonalStructure(); // so each round adds its closest-point weights in place
-            return asm;
         }
 
         /// <summary>w_R Σ ‖v_i − a_i‖² over the free vertices, a_i the aligned position (<see cref="CorrespondenceOptions.RestWeight"/>).</summary>

@@ -17,6 +17,8 @@ namespace ExpressionBasis.Correspondence
         public TriangleMap Map { get; set; }
         public VertexCorrespondence Vertices { get; set; }
         public List<CorrespondenceRound> Rounds { get; } = new List<CorrespondenceRound>();
+        /// <summary>Seconds per phase of <see cref="Compute"/> (not kept in a saved map).</summary>
+        public List<KeyValuePair<string, double>> Timings { get; } = new List<KeyValuePair<string, double>>();
         /// <summary>Target triangles that got their partners from neighbours.</summary>
         public int PropagatedTriangles { get; set; }
         public MeshFingerprint Source { get; set; }
@@ -34,8 +36,10 @@ namespace ExpressionBasis.Correspondence
         {
             options ??= new CorrespondenceOptions();
             Validate(source, sourceTriangles, target, targetTriangles, markers, markerFile, options.RequireAllPieces);
+            var clock = System.Diagnostics.Stopwatch.StartNew();
             var marked = MarkedTriangles(source, sourceTriangles, markers);
             var deformation = CorrespondenceSolver.Deform(source, sourceTriangles, target, targetTriangles, markers, options, progress, cancel, marked);
+            double fitSeconds = clock.Elapsed.TotalSeconds;
             double diagonal = Bounds.Diagonal(target);
             var sourceValid = ValidTriangles(deformation.Deformed, sourceTriangles);
             for (int t = 0; t < sourceValid.Length; t++) sourceValid[t] &= marked[t];
@@ -43,17 +47,24 @@ namespace ExpressionBasis.Correspondence
             var pieces = new PieceMatching(source.Length, sourceTriangles, target.Length, targetTriangles, markers);
             var map = TriangleMapBuilder.Build(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, targetValid,
                                                options.MaxDistance * diagonal, pieces, Math.Max(0, options.CoverageRings), out int propagated);
+            double mapSeconds = clock.Elapsed.TotalSeconds;
+            var vertices = TriangleMapBuilder.Vertices(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, pieces);
             var result = new MeshCorrespondence
             {
                 Alignment = deformation.Alignment,
                 Map = map,
-                Vertices = TriangleMapBuilder.Vertices(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, pieces),
+                Vertices = vertices,
                 PropagatedTriangles = propagated,
                 Source = MeshFingerprint.Of(source.Length, sourceTriangles),
                 Target = MeshFingerprint.Of(target.Length, targetTriangles),
                 DeformedSource = deformation.Deformed,
             };
             result.Rounds.AddRange(deformation.Rounds);
+            double rounds = deformation.Rounds.Sum(r => r.Seconds);
+            result.Timings.Add(new KeyValuePair<string, double>("fit setup", deformation.SetupSeconds));
+            result.Timings.Add(new KeyValuePair<string, double>("fit rounds", rounds));
+            result.Timings.Add(new KeyValuePair<string, double>("map M", mapSeconds - fitSeconds));
+            result.Timings.Add(new KeyValuePair<string, double>("target vertices", clock.Elapsed.TotalSeconds - mapSeconds));
             return result;
         }
 

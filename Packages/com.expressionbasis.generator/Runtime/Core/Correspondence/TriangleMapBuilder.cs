@@ -35,11 +35,18 @@ namespace ExpressionBasis.Correspondence
             var sourceTree = new TriangleTree(deformedSource, sourceTriangles, sourceValid);
             var targetTree = new TriangleTree(target, targetTriangles, targetValid);
             double tolerance = MutualClosest.Tolerance * CorrespondenceSolver.MeanEdgeLength(target, targetTriangles);
-            var pairs = new HashSet<long>();
+            // Each target triangle's partners, each once. A linear search of its own short list
+            // (a few entries, a few dozen after the rings), not a set of (s, t) keys: a HashSet<long>
+            // hashes s << 32 | t to s ^ t, which collides wholesale for matched meshes (s ≈ t) and
+            // cost seconds.
             var partner = new List<int>[mt];
+            int pairCount = 0;
             void Add(int s, int t)
             {
-                if (pairs.Add(((long)s << 32) | (uint)t)) (partner[t] ??= new List<int>()).Add(s);
+                var list = partner[t] ??= new List<int>(4);
+                if (list.Contains(s)) return;
+                list.Add(s);
+                pairCount++;
             }
             // The closest-point queries in parallel (each its own triangle), the pairs added in
             // triangle order as before, so M does not depend on the scheduling.
@@ -121,9 +128,9 @@ namespace ExpressionBasis.Correspondence
                 if (enclosed) foreach (int u in component) full[u] = true;
             }
 
-            var source = new List<int>(pairs.Count);
-            var targetList = new List<int>(pairs.Count);
-            var weight = new List<double>(pairs.Count);
+            var source = new List<int>(pairCount);
+            var targetList = new List<int>(pairCount);
+            var weight = new List<double>(pairCount);
             bool weighted = false;
             for (int t = 0; t < mt; t++)
             {

@@ -5,21 +5,40 @@ namespace ExpressionBasis.Geometry
     /// <summary>Triangle adjacency across shared edges, and per-vertex normals.</summary>
     public static class MeshAdjacency
     {
-        /// <summary>Pairs (i, j), i &lt; j, of used triangles sharing an edge.</summary>
+        /// <summary>Pairs (i, j), i &lt; j, of used triangles sharing an edge: in the order of j, each
+        /// with the first triangle i that had the edge.</summary>
+        /// <remarks>The edges are looked up in a short list per lower vertex, not in a
+        /// Dictionary&lt;long, int&gt; keyed by a &lt;&lt; 32 | b: long's hash code is a ^ b, which
+        /// collides wholesale for the neighbouring indices of a mesh's edges (seconds for 70,000
+        /// triangles).</remarks>
         public static List<(int, int)> EdgeNeighbours(int[] triangles, bool[] use)
         {
-            var byEdge = new Dictionary<long, int>();
             var pairs = new List<(int, int)>();
-            int m = triangles.Length / 3;
+            int m = triangles.Length / 3, n = 0;
+            for (int i = 0; i < 3 * m; i++) n = System.Math.Max(n, triangles[i] + 1);
+            // Room for every edge under its lower vertex (an edge seen again takes no more).
+            var start = new int[n + 1];
+            for (int t = 0; t < m; t++)
+            {
+                if (use != null && !use[t]) continue;
+                for (int k = 0; k < 3; k++)
+                    start[System.Math.Min(triangles[3 * t + k], triangles[3 * t + (k + 1) % 3]) + 1]++;
+            }
+            for (int v = 0; v < n; v++) start[v + 1] += start[v];
+            var fill = new int[n];
+            var upper = new int[start[n]];
+            var first = new int[start[n]];
             for (int t = 0; t < m; t++)
             {
                 if (use != null && !use[t]) continue;
                 for (int k = 0; k < 3; k++)
                 {
                     int a = triangles[3 * t + k], b = triangles[3 * t + (k + 1) % 3];
-                    long key = a < b ? ((long)a << 32) | (uint)b : ((long)b << 32) | (uint)a;
-                    if (byEdge.TryGetValue(key, out int other)) { if (other != t) pairs.Add((other, t)); }
-                    else byEdge[key] = t;
+                    int lo = a < b ? a : b, hi = a < b ? b : a;
+                    int p = start[lo], end = p + fill[lo];
+                    while (p < end && upper[p] != hi) p++;
+                    if (p < end) { if (first[p] != t) pairs.Add((first[p], t)); }
+                    else { upper[p] = hi; first[p] = t; fill[lo]++; }
                 }
             }
             return pairs;
