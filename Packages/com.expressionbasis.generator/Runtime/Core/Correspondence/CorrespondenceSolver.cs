@@ -219,12 +219,16 @@ namespace ExpressionBasis.Correspondence
             }
             foreach (var (i, j) in neighbours) smooth += (gradients[i] - gradients[j]).FrobeniusSquared;
             // Distances to the target in parallel (each vertex its own), summed in vertex order.
+            // A vertex's closest point of this round lies on the target, so its distance bounds
+            // the search (the nearest point is the same, found with fewer boxes opened); the
+            // margin covers rounding.
             var distance = new double[n];
             Parallel.For(0, n, parallel, v =>
             {
                 distance[v] = -1;
                 if (!fitted[v]) return; // left out (or only in degenerate triangles): not fitted
-                var hit = targetTree.Closest(x[v], Vec3.Zero);
+                double bound = hasClosest[v] ? (x[v] - closest[v]).Length * (1 + 1e-9) + 1e-300 : double.PositiveInfinity;
+                var hit = targetTree.Closest(x[v], Vec3.Zero, bound);
                 if (hit.Found) distance[v] = hit.Distance;
             });
             double sum = 0, max = 0;

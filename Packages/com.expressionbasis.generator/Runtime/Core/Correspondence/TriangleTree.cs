@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.Threading.Tasks;
 using ExpressionBasis.Geometry;
 
 namespace ExpressionBasis.Correspondence
@@ -27,13 +28,17 @@ namespace ExpressionBasis.Correspondence
         readonly int[] _tri;
         readonly Vec3[] _normal; // unit normals; zero for degenerate triangles
         readonly int[] _order;   // triangle ids, permuted so each node covers a contiguous range
-        readonly List<Node> _building = new List<Node>();
-        // For the queries, by place in _order: the nodes as an array, each leaf triangle's corners
-        // and normal side by side, so that a query reads contiguous memory and allocates nothing.
+        // For the queries, by place in _order: the nodes as an array (in depth-first order, each
+        // left child right after its parent), each leaf triangle's corners and normal side by
+        // side, so that a query reads contiguous memory and allocates nothing.
         readonly Node[] _nodes;
         readonly Vec3[] _corner; // 3 per place
         readonly Vec3[] _placeNormal;
         readonly int _depth;
+
+        const int LeafSize = 8;
+        /// <summary>Subtrees at least this large build their two halves on two cores.</summary>
+        const int ParallelBuild = 8192;
 
         struct Node
         {
@@ -49,7 +54,7 @@ namespace ExpressionBasis.Correspondence
             int m = triangles.Length / 3;
             _normal = new Vec3[m];
             var centroid = new Vec3[m];
-            var ids = new List<int>(m);
+            int used = 0;
             for (int t = 0; t < m; t++)
             {
                 var a = positions[triangles[3 * t]];
@@ -57,12 +62,14 @@ namespace ExpressionBasis.Correspondence
                 var c = positions[triangles[3 * t + 2]];
                 _normal[t] = Vec3.Cross(b - a, c - a).Normalized();
                 centroid[t] = (a + b + c) / 3;
-                if (use == null || use[t]) ids.Add(t);
+                if (use == null || use[t]) used++;
             }
-            _order = ids.ToArray();
-            if (_order.Length > 0) _depth = Build(0, _order.Length, centroid, 1);
-            _nodes = _building.ToArray();
-            _building = null;
+            _order = new int[used];
+            for (int t = 0, i = 0; t < m; t++) if (use == null || use[t]) _order[i++] = t;
+            // The shape of the tree depends on the count alone (median splits), so every node's
+            // place is known before it is built, and the halves can be built side by side.
+            _nodes = new Node[_order.Length > 0 ? NodeCount(_order.Length) : 0];
+            if (_order.Length > 0) _depth = Build(0, _order.Length, 0, 1, centroid, new double[_order.Length]);
             _corner = new Vec3[3 * _order.Length];
             _placeNormal = new Vec3[_order.Length];
             for (int i = 0; i < _order.Length; i++)
@@ -73,11 +80,14 @@ namespace ExpressionBasis.Correspondence
             }
         }
 
+        static int NodeCount(int count) => count <= LeafSize ? 1 : 1 + NodeCount(count / 2) + NodeCount(count - count / 2);
+
         public Vec3 Normal(int triangle) => _normal[triangle];
 
-        /// <summary>Builds the node over _order[start, start + count); returns the depth of its subtree
-        /// counted from <paramref name="level"/> (the node's own level).</summary>
-        int Build(int start, int count, Vec3[] centroid, int level)
+        /// <summary>Builds the node over _order[start, start + count) at <paramref name="index"/>, its
+        /// subtree after it; returns the depth of its subtree counted from <paramref name="level"/>
+        /// (the node's own level). <paramref name="key"/> is scratch, by place in _order.</summary>
+        int Build(int start, int count, int index, int level, Vec3[] centroid, double[] key)
         {
             var node = new Node { Start = start, Count = count, Left = -1, Right = -1 };
             Vec3 lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue), hi = -lo;
@@ -96,20 +106,27 @@ namespace ExpressionBasis.Correspondence
             }
             node.Min = lo;
             node.Max = hi;
-            int index = _building.Count;
-            _building.Add(node);
-            if (count <= 8) return level;
-            // Split at the median of the widest axis of the centroids.
+            if (count <= LeafSize) { _nodes[index] = node; return level; }
+            // Split at the median of the widest axis of the centroids (sorted by key: a
+            // comparison delegate per step cost most of the build).
             var extent = chi - clo;
             int axis = extent.X >= extent.Y && extent.X >= extent.Z ? 0 : extent.Y >= extent.Z ? 1 : 2;
-            Array.Sort(_order, start, count, Comparer<int>.Create((x, y) => centroid[x][axis].CompareTo(centroid[y][axis])));
+            for (int i = start; i < start + count; i++) key[i] = centroid[_order[i]][axis];
+            Array.Sort(key, _order, start, count);
             int half = count / 2;
-            node.Left = _building.Count;
-            int depth = Build(start, half, centroid, level + 1);
-            node.Right = _building.Count;
-            depth = Math.Max(depth, Build(start + half, count - half, centroid, level + 1));
-            _building[index] = node;
-            return depth;
+            node.Left = index + 1;
+            node.Right = index + 1 + NodeCount(half);
+            _nodes[index] = node;
+            int left = 0, right = 0;
+            if (count >= ParallelBuild)
+                Parallel.Invoke(() => left = Build(start, half, node.Left, level + 1, centroid, key),
+                                () => right = Build(start + half, count - half, node.Right, level + 1, centroid, key));
+            else
+            {
+                left = Build(start, half, node.Left, level + 1, centroid, key);
+                right = Build(start + half, count - half, node.Right, level + 1, centroid, key);
+            }
+            return Math.Max(left, right);
         }
 
         /// <summary>
