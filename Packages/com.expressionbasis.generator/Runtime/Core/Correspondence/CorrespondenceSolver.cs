@@ -79,13 +79,22 @@ namespace ExpressionBasis.Correspondence
             var a0 = terms.Matrix;
             var diagonal = terms.Diagonal;
             // The rounds change only diagonal values: one ordering and symbolic analysis for all.
-            var symbolic = new CholeskySymbolic(a0);
-            var block = new double[3 * size];
+            // (AMD is sequential: the target's side of the setup meanwhile on the other core.)
             var parallel = new ParallelOptions { CancellationToken = cancel, MaxDegreeOfParallelism = Environment.ProcessorCount };
-
-            double edge = MeanEdgeLength(target, targetTriangles);
-            targetTree ??= new TriangleTree(target, targetTriangles); // a caller that has one passes it: building it is a large part of a small fit
-            var pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
+            CholeskySymbolic symbolic = null;
+            PieceMatching pieces = null;
+            double edge = 0;
+            var tree = targetTree;
+            Parallel.Invoke(parallel,
+                () => symbolic = new CholeskySymbolic(a0),
+                () =>
+                {
+                    edge = MeanEdgeLength(target, targetTriangles);
+                    tree ??= new TriangleTree(target, targetTriangles); // a caller that has one passes it: building it is a large part of a small fit
+                    pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
+                });
+            targetTree = tree;
+            var block = new double[3 * size];
             var deformed = (Vec3[])aligned.Clone();
             for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
             result.SetupSeconds = setupClock.Elapsed.TotalSeconds;

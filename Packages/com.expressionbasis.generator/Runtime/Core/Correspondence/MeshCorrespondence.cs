@@ -45,10 +45,16 @@ namespace ExpressionBasis.Correspondence
             for (int t = 0; t < sourceValid.Length; t++) sourceValid[t] &= marked[t];
             var targetValid = ValidTriangles(target, targetTriangles);
             var pieces = new PieceMatching(source.Length, sourceTriangles, target.Length, targetTriangles, markers);
+            // The deformed source's tree serves M and the vertices; both trees built side by side.
+            TriangleTree sourceTree = null, targetTree = null;
+            System.Threading.Tasks.Parallel.Invoke(new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount },
+                () => sourceTree = new TriangleTree(deformation.Deformed, sourceTriangles, sourceValid),
+                () => targetTree = new TriangleTree(target, targetTriangles, targetValid));
             var map = TriangleMapBuilder.Build(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, targetValid,
-                                               options.MaxDistance * diagonal, pieces, Math.Max(0, options.CoverageRings), out int propagated);
+                                               options.MaxDistance * diagonal, pieces, Math.Max(0, options.CoverageRings), out int propagated,
+                                               sourceTree, targetTree);
             double mapSeconds = clock.Elapsed.TotalSeconds;
-            var vertices = TriangleMapBuilder.Vertices(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, pieces);
+            var vertices = TriangleMapBuilder.Vertices(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, pieces, sourceTree);
             var result = new MeshCorrespondence
             {
                 Alignment = deformation.Alignment,

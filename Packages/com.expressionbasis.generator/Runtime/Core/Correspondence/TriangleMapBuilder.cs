@@ -29,11 +29,15 @@ namespace ExpressionBasis.Correspondence
     {
         public static TriangleMap Build(Vec3[] deformedSource, int[] sourceTriangles, bool[] sourceValid,
                                         Vec3[] target, int[] targetTriangles, bool[] targetValid,
-                                        double maxDistance, PieceMatching pieces, int rings, out int propagated)
+                                        double maxDistance, PieceMatching pieces, int rings, out int propagated,
+                                        TriangleTree sourceTree = null, TriangleTree targetTree = null)
         {
             int ms = sourceTriangles.Length / 3, mt = targetTriangles.Length / 3;
-            var sourceTree = new TriangleTree(deformedSource, sourceTriangles, sourceValid);
-            var targetTree = new TriangleTree(target, targetTriangles, targetValid);
+            // The two trees side by side; a caller that has them (over the same triangles) passes them.
+            var parallel = new ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount };
+            Parallel.Invoke(parallel,
+                () => sourceTree ??= new TriangleTree(deformedSource, sourceTriangles, sourceValid),
+                () => targetTree ??= new TriangleTree(target, targetTriangles, targetValid));
             double tolerance = MutualClosest.Tolerance * CorrespondenceSolver.MeanEdgeLength(target, targetTriangles);
             // Each target triangle's partners, each once. A linear search of its own short list
             // (a few entries, a few dozen after the rings), not a set of (s, t) keys: a HashSet<long>
@@ -50,7 +54,6 @@ namespace ExpressionBasis.Correspondence
             }
             // The closest-point queries in parallel (each its own triangle), the pairs added in
             // triangle order as before, so M does not depend on the scheduling.
-            var parallel = new ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount };
             var targetHit = new int[mt];
             Parallel.For(0, mt, parallel, t =>
             {
@@ -146,9 +149,10 @@ namespace ExpressionBasis.Correspondence
         /// <summary>Each target vertex as a barycentric point of the deformed source surface
         /// (normals within 90° where possible).</summary>
         public static VertexCorrespondence Vertices(Vec3[] deformedSource, int[] sourceTriangles, bool[] sourceValid,
-                                                    Vec3[] target, int[] targetTriangles, PieceMatching pieces)
+                                                    Vec3[] target, int[] targetTriangles, PieceMatching pieces,
+                                                    TriangleTree sourceTree = null)
         {
-            var tree = new TriangleTree(deformedSource, sourceTriangles, sourceValid);
+            var tree = sourceTree ?? new TriangleTree(deformedSource, sourceTriangles, sourceValid);
             var normals = MeshAdjacency.VertexNormals(target, targetTriangles);
             int n = target.Length;
             var start = new int[n + 1];
