@@ -44,13 +44,15 @@ namespace ExpressionBasis.Cli
                 ("re-tessellated, 4x vertices", subdivided, sub.Triangles),
             })
             {
+                var cpu = Process.GetCurrentProcess().TotalProcessorTime;
                 var clock = Stopwatch.StartNew();
                 var c = MeshCorrespondence.Compute(face.Positions, face.Triangles, positions, triangles, markers, "landmarks");
                 double correspondence = clock.Elapsed.TotalSeconds;
+                double processor = (Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalSeconds;
                 var (seconds, result) = Transfer(face, shapes, positions, triangles, c);
                 var last = c.Rounds.Last();
                 output.WriteLine($"{label}: {positions.Length} vertices, {triangles.Length / 3} triangles; M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
-                output.WriteLine($"  correspondence {correspondence:F3} s ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {Load()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
                 WriteRounds(c, output);
                 output.WriteLine($"  transfer through M {seconds:F3} s = {seconds / referenceSeconds:F2}x the same-topology transfer");
                 foreach (var kv in result.Timings) output.WriteLine($"    {kv.Key,-20}{kv.Value,8:F3}");
@@ -58,16 +60,26 @@ namespace ExpressionBasis.Cli
             }
             {
                 // The whole head (every piece; the 68 landmarks mark the face) onto the 4x target.
+                var cpu = Process.GetCurrentProcess().TotalProcessorTime;
                 var clock = Stopwatch.StartNew();
                 var c = MeshCorrespondence.Compute(full.Positions, full.Triangles, subdivided, sub.Triangles, markers, "landmarks");
                 double correspondence = clock.Elapsed.TotalSeconds;
+                double processor = (Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalSeconds;
                 var last = c.Rounds.Last();
                 output.WriteLine($"whole head ({full.VertexCount} vertices) onto re-tessellated, 4x vertices ({subdivided.Length}): M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
-                output.WriteLine($"  correspondence {correspondence:F3} s ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {Load()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
                 WriteRounds(c, output);
             }
             output.WriteLine($"peak memory (working set): {Process.GetCurrentProcess().PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
             return 0;
+        }
+
+        /// <summary>The 1-minute load average where the system says it (the machine may be shared), else "?".</summary>
+        static string Load()
+        {
+            try { return File.ReadAllText("/proc/loadavg").Split(' ')[0]; }
+            catch (IOException) { return "?"; }
+            catch (UnauthorizedAccessException) { return "?"; }
         }
 
         /// <summary>The correspondence solver's rounds (the rest of the correspondence is building M).</summary>
