@@ -19,7 +19,7 @@ namespace ExpressionBasis.Samples
         public MidpointSubdivision(int vertexCount, int[] triangles)
         {
             OriginalCount = vertexCount;
-            var mid = new Dictionary<long, int>();
+            var mid = new Dictionary<long, int>(new MixedKey());
             int Mid(int a, int b)
             {
                 long key = a < b ? ((long)a << 32) | (uint)b : ((long)b << 32) | (uint)a;
@@ -43,6 +43,15 @@ namespace ExpressionBasis.Samples
                 for (int k = 0; k < 12; k++) Triangles[12 * t + k] = children[k];
                 for (int k = 0; k < 4; k++) Parent[4 * t + k] = t;
             }
+        }
+
+        /// <summary>Edge keys a &lt;&lt; 32 | b hashed with their bits mixed: long's own hash is
+        /// a ^ b, which collides wholesale for a mesh's neighbouring indices (minutes to subdivide
+        /// the ICT head twice).</summary>
+        sealed class MixedKey : IEqualityComparer<long>
+        {
+            public bool Equals(long x, long y) => x == y;
+            public int GetHashCode(long key) => (int)(unchecked((ulong)key * 0x9E3779B97F4A7C15UL) >> 32);
         }
 
         public Vec3[] Apply(Vec3[] p)
