@@ -283,7 +283,7 @@ namespace ExpressionBasis.Solve
             {
                 if (Report.ConstraintCounts[e] == 0) return;
                 PieceTrees trees = null; // the shape's closest-point trees, for the check and the push
-                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral), ref trees);
+                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral, fixedVertices.Piece), ref trees);
                 if (target == null) return;
                 lock (sourceLock)
                     if (onSource == null)
@@ -337,17 +337,25 @@ namespace ExpressionBasis.Solve
 
         /// <summary>The target vertices that shape e's closure can take through another part: those
         /// within twice the largest neutral gap it closes of a vertex it constrains (the lids around
-        /// the eye in a blink, the lips in mouthClose). The check looks only there: a whole head's
-        /// moving vertices, checked for every constrained shape, cost several times the transfer.</summary>
-        List<int> AroundContacts(int e, Vec3[] target)
+        /// the eye in a blink, the lips in mouthClose), in a piece it constrains — the solve of
+        /// every other piece is its own and closure does not change it (the lashes follow the lid
+        /// as they did without closure). The check looks only there: a whole head's moving vertices,
+        /// checked for every constrained shape, cost several times the transfer, and queries from
+        /// the other pieces needed the skin's closest-point tree, the largest, for every shape.</summary>
+        List<int> AroundContacts(int e, Vec3[] target, int[] piece)
         {
             var near = new List<int>();
             double reach = 0;
             var constrained = new bool[target.Length];
+            var constrainedPiece = new HashSet<int>();
             foreach (int r in _shapeRows[e])
             {
                 reach = Math.Max(reach, 2 * _gap[r]);
-                for (int j = _start[r]; j < _start[r + 1]; j++) constrained[_vertex[j]] = true;
+                for (int j = _start[r]; j < _start[r + 1]; j++)
+                {
+                    constrained[_vertex[j]] = true;
+                    constrainedPiece.Add(piece[_vertex[j]]);
+                }
             }
             if (!(reach > 0)) return near;
             var grid = new PointGrid(target, constrained, reach);
@@ -362,6 +370,7 @@ namespace ExpressionBasis.Solve
             for (int v = 0; v < target.Length; v++)
             {
                 var p = target[v];
+                if (!constrainedPiece.Contains(piece[v])) continue;
                 if (p.X < low.X || p.Y < low.Y || p.Z < low.Z || p.X > high.X || p.Y > high.Y || p.Z > high.Z) continue;
                 found.Clear();
                 grid.Within(p, reach, found);
