@@ -24,6 +24,8 @@ namespace ExpressionBasis.Landmarks
     public sealed class SuggestionResult
     {
         public PoseResult Pose { get; set; }
+        /// <summary>The pose of the full fit: the short first fit's similarity to the template (<see cref="MarkerSuggestion.RePoseWeights"/>); null where it could not be fitted.</summary>
+        public SimilarityTransform RePose { get; set; }
         /// <summary>In the landmarks' order.</summary>
         public List<SuggestedMarker> Markers { get; } = new List<SuggestedMarker>();
         /// <summary>Landmarks left out because a more confident one took the same target vertex.</summary>
@@ -42,7 +44,9 @@ namespace ExpressionBasis.Landmarks
     /// by a few clicked pairs), a non-rigid fit of the template onto the target (the
     /// correspondence solve with the landmarks' provisional targets only aligning and matching
     /// pieces, not held: a light pull towards the posed template (<see cref="CorrespondenceOptions.RestWeight"/>) for the first round,
-    /// softer as the closest-point weights rise), then each fitted landmark's vertex
+    /// softer as the closest-point weights rise) — first a short one whose similarity to the
+    /// template is the full fit's pose (<see cref="RePoseWeights"/>) — then each landmark placed by
+    /// its own neighbourhood's registration (<see cref="LandmarkNeighbourhoodFit"/>) and its vertex
     /// (<see cref="LandmarkTargets"/>).
     /// </summary>
     public static class MarkerSuggestion
@@ -53,6 +57,13 @@ namespace ExpressionBasis.Landmarks
         /// than the true landmarks; with these, 2.7×).</summary>
         public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 3, 10, 10, 100, 1000 };
         public const double RestWeight = 1e-3;
+        /// <summary>The short first fit's schedule. Its similarity to the template (over the
+        /// template it fitted) is the full fit's pose: a pose found by ICP with scale on the whole
+        /// surface is biased where the target has other proportions than the template (2.2% too
+        /// large on the ICT identity mix), and the fit keeps its size along the surface (the jaw
+        /// line and brows about a target edge outwards); the fitted template's size is nearer the
+        /// target's own (there 1.2%).</summary>
+        public static readonly double[] RePoseWeights = { 0.1, 1, 10, 100 };
 
         /// <summary>The fit's options: the correspondence solve's, markers not held.</summary>
         public static CorrespondenceOptions FitOptions() => new CorrespondenceOptions
@@ -77,34 +88,75 @@ namespace ExpressionBasis.Landmarks
             cancel.ThrowIfCancellationRequested();
 
             var finder = new LandmarkTargets(target, targetTriangles, tree);
-            var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
-            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));
-            var pieces = new TargetPieceVote(source.Length, sourceTriangles, target.Length, targetTriangles, provisional);
-            var options = FitOptions();
-            var use = MeshCorrespondence.MarkedTriangles(posed, sourceTriangles, provisional);
-            var near = FitRegion.NearTarget(posed, sourceTriangles, tree, options.MaxDistance * Bounds.Diagonal(target));
-            for (int t = 0; t < use.Length; t++) use[t] &= near[t];
-            var fit = CorrespondenceSolver.Deform(posed, sourceTriangles, target, targetTriangles, provisional, options, null, cancel, use, tree);
+            // A short fit first, whose similarity to the template is the pose of the full fit (see RePoseWeights).
+            var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, cancel);
+            var inFirst = VerticesIn(source.Length, sourceTriangles, first.Use);
+            var fitVertices = Enumerable.Range(0, source.Length).Where(v => inFirst[v]).ToList();
+            if (fitVertices.Count >= 4)
+            {
+                var repose = SimilarityTransform.Fit(fitVertices.Select(v => source[v]).ToList(), fitVertices.Select(v => first.Result.Deformed[v]).ToList());
+                if (repose.Scale > 0 && repose.Translation.IsFinite) { posed = repose.Apply(source); result.RePose = repose; }
+            }
+            Phase("re-pose fit");
+            var full = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, ClosestPointWeights, cancel);
+            var fit = full.Result;
+            var pieces = full.Pieces;
             result.Fitted = fit.Deformed;
             result.Rounds.AddRange(fit.Rounds);
             Phase("non-rigid fit");
 
+            var placed = LandmarkNeighbourhoodFit.Place(posed, MeshAdjacency.VertexNormals(posed, sourceTriangles), fit.Deformed,
+                                                        VerticesIn(source.Length, sourceTriangles, full.Use), landmarks, tree, Bounds.Diagonal(target));
             var normals = MeshAdjacency.VertexNormals(fit.Deformed, sourceTriangles);
             var byClick = new Dictionary<int, MarkerPair>();
             if (clicked != null) foreach (var p in clicked.Pairs) byClick[p.Source] = p;
-            foreach (var l in landmarks.Landmarks)
+            for (int index = 0; index < landmarks.Landmarks.Count; index++)
             {
+                var l = landmarks.Landmarks[index];
                 if (byClick.TryGetValue(l.Vertex, out var click))
                 {
                     result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = click.Target, Confidence = 1, Clicked = true });
                     continue;
                 }
-                var t = finder.Find(fit.Deformed[l.Vertex], normals[l.Vertex], pieces.TargetTrianglePiece, pieces.AllowedFor(l.Vertex));
+                var t = finder.Find(placed[index], normals[l.Vertex], pieces.TargetTrianglePiece, pieces.AllowedFor(l.Vertex));
                 result.Markers.Add(new SuggestedMarker { Name = l.Name, Source = l.Vertex, Target = t.Vertex, Confidence = t.Confidence, FitDistance = t.FitDistance, Gap = t.Gap });
             }
             DropSharedTargets(result);
             Phase("landmark targets");
             return result;
+        }
+
+        /// <summary>The non-rigid fit from <paramref name="posed"/> with the closest-point weights <paramref name="weights"/>,
+        /// on the template triangles near the target, and the target pieces the provisional markers vote for.</summary>
+        sealed class FitRun
+        {
+            public CorrespondenceSolver.Result Result;
+            /// <summary>The template triangles fitted.</summary>
+            public bool[] Use;
+            public TargetPieceVote Pieces;
+        }
+
+        static FitRun Fit(Vec3[] source, Vec3[] posed, int[] sourceTriangles, LandmarkSet landmarks,
+            Vec3[] target, int[] targetTriangles, TriangleTree tree, LandmarkTargets finder, double[] weights, CancellationToken cancel)
+        {
+            var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
+            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));
+            var pieces = new TargetPieceVote(source.Length, sourceTriangles, target.Length, targetTriangles, provisional);
+            var options = FitOptions();
+            options.ClosestPointWeights = weights;
+            var use = MeshCorrespondence.MarkedTriangles(posed, sourceTriangles, provisional);
+            var near = FitRegion.NearTarget(posed, sourceTriangles, tree, options.MaxDistance * Bounds.Diagonal(target));
+            for (int t = 0; t < use.Length; t++) use[t] &= near[t];
+            var fit = CorrespondenceSolver.Deform(posed, sourceTriangles, target, targetTriangles, provisional, options, null, cancel, use, tree);
+            return new FitRun { Result = fit, Use = use, Pieces = pieces };
+        }
+
+        static bool[] VerticesIn(int n, int[] triangles, bool[] use)
+        {
+            var inside = new bool[n];
+            for (int t = 0; t < use.Length; t++)
+                if (use[t]) for (int k = 0; k < 3; k++) inside[triangles[3 * t + k]] = true;
+            return inside;
         }
 
         /// <summary>

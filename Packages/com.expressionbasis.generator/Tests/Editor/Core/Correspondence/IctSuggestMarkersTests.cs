@@ -55,18 +55,19 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(ours, Is.LessThan(TransferRatioBound * truth), "transfer through the suggested markers");
         }
 
-        /// <summary>The identity mix's transfer bound is not met yet: 3.1× the true landmarks' error
-        /// with no clicks (0.667% vs 0.213%; 2.8× with the earlier pose search, whose scale was 0.2%
-        /// nearer: the ratio follows the pose's scale that closely), 2.7-3× with five. Measured cause: the surface ICP's
-        /// scale is 2.0-2.5% above the similarity of the true landmarks on this identity and the fit keeps
-        /// that size along the surface, so the jaw-line and brow landmarks land about one target edge
-        /// outwards (on the surface: normal offsets under a quarter edge, so neither the fitted
-        /// surface point nor another snapping would help). Fitted from the true 68 landmarks'
-        /// similarity instead, the transfer is 1.44× (from the true nose, eye and lip landmarks'
-        /// 1.85×; re-posing from the fitted features, 2.3-2.8×); with only the jaw markers replaced by
-        /// the true ones 1.31×; dropping the jaw (2.7×) or jaw and brows (2.5×) does not help. Its
-        /// marker bounds are checked by <see cref="WithNoClicks"/>(\"identity\", false).</summary>
-        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 2.7-3.1× the true landmarks' error, above the 1.25× bound";
+        /// <summary>The identity mix's transfer bound is not met yet: 1.74× the true landmarks' error
+        /// with no clicks (0.370% vs 0.213%), 1.63× with five. It was 3.1× and 2.7-3×: the surface ICP's
+        /// scale is 2.2% above the similarity of the true landmarks on this identity and the fit keeps
+        /// that size along the surface (jaw line and brows about one target edge outwards), now
+        /// partly undone by the re-pose from a short first fit (<see cref="MarkerSuggestion.RePoseWeights"/>);
+        /// and the fit keeps the template's proportions inside the face (eyes and mouth about a target edge
+        /// too wide), now partly undone by each landmark's neighbourhood registration
+        /// (<see cref="LandmarkNeighbourhoodFit"/>). What is left: the jaw line (1.0% at worst; more
+        /// re-pose passes place it, but the mouth's inner corners then land an edge off and the ratio
+        /// rises) and the inner lips' corners. Fitted from the true 68 landmarks' similarity with the true
+        /// lip and eye markers the transfer is 1.00×. Its marker bounds are checked by
+        /// <see cref="WithNoClicks"/>(\"identity\", false).</summary>
+        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.6-1.7× the true landmarks' error, above the 1.25× bound";
 
         [TestCase("face", true)]
         [TestCase("identity", false)]
