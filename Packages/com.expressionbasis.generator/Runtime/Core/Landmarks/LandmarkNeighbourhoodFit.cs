@@ -21,7 +21,7 @@ namespace ExpressionBasis.Landmarks
     {
         /// <summary>Neighbourhood radius ÷ the target's diagonal: a feature and its surroundings
         /// (on a face, a mouth corner's patch reaches the lips' middle).</summary>
-        public const double Radius = 0.06;
+        public const double Radius = 0.04;
         const int Rounds = 10;
 
         /// <summary>The landmarks' refined positions in the target's frame, in <paramref name="landmarks"/>' order

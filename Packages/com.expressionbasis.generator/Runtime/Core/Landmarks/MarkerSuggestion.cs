@@ -63,7 +63,7 @@ namespace ExpressionBasis.Landmarks
         /// large on the ICT identity mix), and the fit keeps its size along the surface (the jaw
         /// line and brows about a target edge outwards); the fitted template's size is nearer the
         /// target's own (there 1.2%).</summary>
-        public static readonly double[] RePoseWeights = { 0.1, 1, 10, 100 };
+        public static readonly double[] RePoseWeights = { 0.1, 1, 10 };
 
         /// <summary>The fit's options: the correspondence solve's, markers not held.</summary>
         public static CorrespondenceOptions FitOptions() => new CorrespondenceOptions

@@ -55,8 +55,8 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(ours, Is.LessThan(TransferRatioBound * truth), "transfer through the suggested markers");
         }
 
-        /// <summary>The identity mix's transfer bound is not met yet: 1.74× the true landmarks' error
-        /// with no clicks (0.370% vs 0.213%), 1.63× with five. It was 3.1× and 2.7-3×: the surface ICP's
+        /// <summary>The identity mix's transfer bound is not met yet: 1.68× the true landmarks' error
+        /// with no clicks (0.359% vs 0.213%), 1.71× with five. It was 3.1× and 2.7-3×: the surface ICP's
         /// scale is 2.2% above the similarity of the true landmarks on this identity and the fit keeps
         /// that size along the surface (jaw line and brows about one target edge outwards), now
         /// partly undone by the re-pose from a short first fit (<see cref="MarkerSuggestion.RePoseWeights"/>);
@@ -67,7 +67,7 @@ namespace ExpressionBasis.Tests.Correspondence
         /// rises) and the inner lips' corners. Fitted from the true 68 landmarks' similarity with the true
         /// lip and eye markers the transfer is 1.00×. Its marker bounds are checked by
         /// <see cref="WithNoClicks"/>(\"identity\", false).</summary>
-        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.6-1.7× the true landmarks' error, above the 1.25× bound";
+        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.7× the true landmarks' error, above the 1.25× bound";
 
         [TestCase("face", true)]
         [TestCase("identity", false)]
