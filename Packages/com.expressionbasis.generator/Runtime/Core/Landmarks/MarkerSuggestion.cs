@@ -24,7 +24,7 @@ namespace ExpressionBasis.Landmarks
     public sealed class SuggestionResult
     {
         public PoseResult Pose { get; set; }
-        /// <summary>The pose of the full fit: the short first fit's similarity to the template (<see cref="MarkerSuggestion.RePoseWeights"/>); null where it could not be fitted.</summary>
+        /// <summary>The pose of the full fit: the last short fit's similarity to the template (<see cref="MarkerSuggestion.RePoseWeights"/>); null where it could not be fitted.</summary>
         public SimilarityTransform RePose { get; set; }
         /// <summary>In the landmarks' order.</summary>
         public List<SuggestedMarker> Markers { get; } = new List<SuggestedMarker>();
@@ -44,8 +44,8 @@ namespace ExpressionBasis.Landmarks
     /// by a few clicked pairs), a non-rigid fit of the template onto the target (the
     /// correspondence solve with the landmarks' provisional targets only aligning and matching
     /// pieces, not held: a light pull towards the posed template (<see cref="CorrespondenceOptions.RestWeight"/>) for the first round,
-    /// softer as the closest-point weights rise) — first a short one whose similarity to the
-    /// template is the full fit's pose (<see cref="RePoseWeights"/>) — then each landmark placed by
+    /// softer as the closest-point weights rise) — first short ones whose similarity to the
+    /// template is the next one's pose (<see cref="RePoseWeights"/>) — then each landmark placed by
     /// its own neighbourhood's registration (<see cref="LandmarkNeighbourhoodFit"/>) and its vertex
     /// (<see cref="LandmarkTargets"/>).
     /// </summary>
@@ -57,13 +57,15 @@ namespace ExpressionBasis.Landmarks
         /// than the true landmarks; with these, 2.7×).</summary>
         public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 3, 10, 10, 100, 1000 };
         public const double RestWeight = 1e-3;
-        /// <summary>The short first fit's schedule. Its similarity to the template (over the
-        /// template it fitted) is the full fit's pose: a pose found by ICP with scale on the whole
-        /// surface is biased where the target has other proportions than the template (2.2% too
-        /// large on the ICT identity mix), and the fit keeps its size along the surface (the jaw
-        /// line and brows about a target edge outwards); the fitted template's size is nearer the
-        /// target's own (there 1.2%).</summary>
+        /// <summary>The short fits' schedule; each one's similarity to the template (over the
+        /// template it fitted) poses the next, and the last the full fit. A pose found by ICP with
+        /// scale on the whole surface is biased where the target has other proportions than the
+        /// template (2.2% too large on the ICT identity mix), and a fit keeps its pose's size along
+        /// the surface (there the jaw line and brows about a target edge outwards), but moves
+        /// part of the way towards the target's own: 1.6% after one short fit, 1.2% after two
+        /// (the jaw line then lands on the true vertices).</summary>
         public static readonly double[] RePoseWeights = { 0.1, 1, 10 };
+        public const int RePosePasses = 2;
 
         /// <summary>The fit's options: the correspondence solve's, markers not held.</summary>
         public static CorrespondenceOptions FitOptions() => new CorrespondenceOptions
@@ -88,16 +90,19 @@ namespace ExpressionBasis.Landmarks
             cancel.ThrowIfCancellationRequested();
 
             var finder = new LandmarkTargets(target, targetTriangles, tree);
-            // A short fit first, whose similarity to the template is the pose of the full fit (see RePoseWeights).
-            var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, cancel);
-            var inFirst = VerticesIn(source.Length, sourceTriangles, first.Use);
-            var fitVertices = Enumerable.Range(0, source.Length).Where(v => inFirst[v]).ToList();
-            if (fitVertices.Count >= 4)
+            // Short fits first, each one's similarity to the template the next one's pose (see RePoseWeights).
+            for (int pass = 0; pass < RePosePasses; pass++)
             {
+                var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, cancel);
+                var inFirst = VerticesIn(source.Length, sourceTriangles, first.Use);
+                var fitVertices = Enumerable.Range(0, source.Length).Where(v => inFirst[v]).ToList();
+                if (fitVertices.Count < 4) break;
                 var repose = SimilarityTransform.Fit(fitVertices.Select(v => source[v]).ToList(), fitVertices.Select(v => first.Result.Deformed[v]).ToList());
-                if (repose.Scale > 0 && repose.Translation.IsFinite) { posed = repose.Apply(source); result.RePose = repose; }
+                if (!(repose.Scale > 0) || !repose.Translation.IsFinite) break;
+                posed = repose.Apply(source);
+                result.RePose = repose;
             }
-            Phase("re-pose fit");
+            Phase("re-pose fits");
             var full = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, ClosestPointWeights, cancel);
             var fit = full.Result;
             var pieces = full.Pieces;

@@ -55,19 +55,19 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(ours, Is.LessThan(TransferRatioBound * truth), "transfer through the suggested markers");
         }
 
-        /// <summary>The identity mix's transfer bound is not met yet: 1.68× the true landmarks' error
-        /// with no clicks (0.359% vs 0.213%), 1.71× with five. It was 3.1× and 2.7-3×: the surface ICP's
-        /// scale is 2.2% above the similarity of the true landmarks on this identity and the fit keeps
-        /// that size along the surface (jaw line and brows about one target edge outwards), now
-        /// partly undone by the re-pose from a short first fit (<see cref="MarkerSuggestion.RePoseWeights"/>);
-        /// and the fit keeps the template's proportions inside the face (eyes and mouth about a target edge
-        /// too wide), now partly undone by each landmark's neighbourhood registration
-        /// (<see cref="LandmarkNeighbourhoodFit"/>). What is left: the jaw line (1.0% at worst; more
-        /// re-pose passes place it, but the mouth's inner corners then land an edge off and the ratio
-        /// rises) and the inner lips' corners. Fitted from the true 68 landmarks' similarity with the true
-        /// lip and eye markers the transfer is 1.00×. Its marker bounds are checked by
+        /// <summary>The identity mix's transfer bound is not met yet: 1.27× the true landmarks' error
+        /// with no clicks (0.270% vs 0.213%; 1.32-1.35× where the neighbourhoods are sampled more thinly),
+        /// 1.7× with five. It was 3.1× and 2.7-3×. Causes measured: the surface ICP's scale is 2.2% above the
+        /// similarity of the true landmarks on this identity and a fit keeps its pose's size along the
+        /// surface (jaw line and brows about one target edge outwards), now undone by two re-poses
+        /// from short fits (<see cref="MarkerSuggestion.RePoseWeights"/>: the jaw line and brows land on
+        /// the true vertices); and the fit keeps the template's proportions inside the face (eyes and
+        /// mouth about a target edge too wide), now mostly undone by each landmark's coarse-to-fine
+        /// neighbourhood registration (<see cref="LandmarkNeighbourhoodFit"/>). What is left: the mouth
+        /// corners and inner upper lip (0.35-0.38% of the diagonal, one edge); with five clicks also
+        /// the outer lower lip (0.66%). Its marker bounds are checked by
         /// <see cref="WithNoClicks"/>(\"identity\", false).</summary>
-        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.7× the true landmarks' error, above the 1.25× bound";
+        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.27× (no clicks) and 1.7× (five clicks) the true landmarks' error, above the 1.25× bound";
 
         [TestCase("face", true)]
         [TestCase("identity", false)]
