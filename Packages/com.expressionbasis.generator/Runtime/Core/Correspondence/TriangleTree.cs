@@ -79,63 +79,6 @@ namespace ExpressionBasis.Correspondence
             }
         }
 
-        /// <summary>
-        /// The same tree over the same triangles at other positions (a shape of the mesh this tree
-        /// was built on): the hierarchy kept, each box recomputed from its triangles' new corners,
-        /// leaves first. Queries stay exact — every box bounds its triangles — and are slower only
-        /// where the shape moves triangles far from their neighbours in the hierarchy; refitting
-        /// costs a pass over the triangles where building sorts them at every level.
-        /// </summary>
-        public TriangleTree Refit(Vec3[] positions) => new TriangleTree(this, positions);
-
-        TriangleTree(TriangleTree built, Vec3[] positions)
-        {
-            _p = positions;
-            _tri = built._tri;
-            _order = built._order;
-            _depth = built._depth;
-            int m = _tri.Length / 3;
-            _normal = new Vec3[m];
-            foreach (int t in _order)
-                _normal[t] = Vec3.Cross(positions[_tri[3 * t + 1]] - positions[_tri[3 * t]], positions[_tri[3 * t + 2]] - positions[_tri[3 * t]]).Normalized();
-            _corner = new Vec3[3 * _order.Length];
-            _placeNormal = new Vec3[_order.Length];
-            for (int i = 0; i < _order.Length; i++)
-            {
-                int t = _order[i];
-                for (int k = 0; k < 3; k++) _corner[3 * i + k] = positions[_tri[3 * t + k]];
-                _placeNormal[i] = _normal[t];
-            }
-            _nodes = (Node[])built._nodes.Clone();
-            // Children come after their parent: from the last node back, each box is ready when
-            // its parent needs it.
-            for (int index = _nodes.Length - 1; index >= 0; index--)
-            {
-                var node = _nodes[index];
-                if (node.Left < 0)
-                {
-                    Vec3 lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue), hi = -lo;
-                    for (int c = 3 * node.Start; c < 3 * (node.Start + node.Count); c++)
-                    {
-                        lo = Vec3.Min(lo, _corner[c]);
-                        hi = Vec3.Max(hi, _corner[c]);
-                    }
-                    node.Min = lo;
-                    node.Max = hi;
-                }
-                else
-                {
-                    node.Min = Vec3.Min(_nodes[node.Left].Min, _nodes[node.Right].Min);
-                    node.Max = Vec3.Max(_nodes[node.Left].Max, _nodes[node.Right].Max);
-                }
-                _nodes[index] = node;
-            }
-        }
-
-        /// <summary>The box of every triangle in the tree (NaN where it holds none).</summary>
-        public (Vec3 min, Vec3 max) Bounds => _nodes.Length > 0 ? (_nodes[0].Min, _nodes[0].Max)
-            : (new Vec3(double.NaN, double.NaN, double.NaN), new Vec3(double.NaN, double.NaN, double.NaN));
-
         static int NodeCount(int count) => count <= LeafSize ? 1 : 1 + NodeCount(count / 2) + NodeCount(count - count / 2);
 
         public Vec3 Normal(int triangle) => _normal[triangle];

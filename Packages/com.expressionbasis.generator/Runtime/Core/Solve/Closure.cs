@@ -282,8 +282,7 @@ namespace ExpressionBasis.Solve
             Parallel.For(0, shapes, parallel, e =>
             {
                 if (Report.ConstraintCounts[e] == 0) return;
-                PieceTrees trees = null; // the shape's closest-point trees, for the check and the push
-                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral, fixedVertices.Piece), ref trees);
+                var target = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, AroundContacts(e, input.TargetNeutral));
                 if (target == null) return;
                 lock (sourceLock)
                     if (onSource == null)
@@ -315,10 +314,9 @@ namespace ExpressionBasis.Solve
                 Report.PassThroughTemplate[e] = templateCount;
                 if (count == 0) return;
                 // Enforced: what the template keeps in front stays in front on the target.
-                Report.PassThroughPushed[e] = onTarget.PushOut(result.Shapes[e], push, MeetingVertices(e), ref trees);
+                Report.PassThroughPushed[e] = onTarget.PushOut(result.Shapes[e], push, MeetingVertices(e));
                 var pushedList = new List<int>();
                 for (int v = 0; v < push.Length; v++) if (push[v]) pushedList.Add(v);
-                // Its own trees: a pushed vertex's displacement, and so its query's reach, can have grown.
                 var still = onTarget.Flags(result.Shapes[e], options.MovedTolerance * targetDiagonal, strict: true, pushedList);
                 int left = 0;
                 if (still != null) for (int v = 0; v < still.Length; v++) if (still[v] && push[v]) left++;
@@ -337,25 +335,20 @@ namespace ExpressionBasis.Solve
 
         /// <summary>The target vertices that shape e's closure can take through another part: those
         /// within twice the largest neutral gap it closes of a vertex it constrains (the lids around
-        /// the eye in a blink, the lips in mouthClose), in a piece it constrains — the solve of
-        /// every other piece is its own and closure does not change it (the lashes follow the lid
-        /// as they did without closure). The check looks only there: a whole head's moving vertices,
-        /// checked for every constrained shape, cost several times the transfer, and queries from
-        /// the other pieces needed the skin's closest-point tree, the largest, for every shape.</summary>
-        List<int> AroundContacts(int e, Vec3[] target, int[] piece)
+        /// the eye in a blink, the lips in mouthClose). The check looks only there: a whole head's
+        /// moving vertices, checked for every constrained shape, cost several times the transfer.
+        /// Every piece's vertices there, not only the constrained pieces': closure does not change
+        /// the others' solve, but what passes through there is as wrong (the ICT job's jawOpen: 17
+        /// vertices of the mouth's inner pieces pushed back, up to 0.48 cm).</summary>
+        List<int> AroundContacts(int e, Vec3[] target)
         {
             var near = new List<int>();
             double reach = 0;
             var constrained = new bool[target.Length];
-            var constrainedPiece = new HashSet<int>();
             foreach (int r in _shapeRows[e])
             {
                 reach = Math.Max(reach, 2 * _gap[r]);
-                for (int j = _start[r]; j < _start[r + 1]; j++)
-                {
-                    constrained[_vertex[j]] = true;
-                    constrainedPiece.Add(piece[_vertex[j]]);
-                }
+                for (int j = _start[r]; j < _start[r + 1]; j++) constrained[_vertex[j]] = true;
             }
             if (!(reach > 0)) return near;
             var grid = new PointGrid(target, constrained, reach);
@@ -370,7 +363,6 @@ namespace ExpressionBasis.Solve
             for (int v = 0; v < target.Length; v++)
             {
                 var p = target[v];
-                if (!constrainedPiece.Contains(piece[v])) continue;
                 if (p.X < low.X || p.Y < low.Y || p.Z < low.Z || p.X > high.X || p.Y > high.Y || p.Z > high.Z) continue;
                 found.Clear();
                 grid.Within(p, reach, found);

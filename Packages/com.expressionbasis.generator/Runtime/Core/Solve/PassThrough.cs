@@ -69,17 +69,10 @@ namespace ExpressionBasis.Solve
         public bool[] Flags(Vec3[] shape, double moveTolerance, bool strict, IReadOnlyList<int> only = null)
         {
             PieceTrees after = null;
-            return Flags(shape, moveTolerance, strict, only, ref after);
-        }
-
-        /// <summary>As above, with the shape's closest-point trees (<paramref name="after"/>) made
-        /// here where null and kept for the calls that follow on the same shape
-        /// (<see cref="PushOut"/>).</summary>
-        internal bool[] Flags(Vec3[] shape, double moveTolerance, bool strict, IReadOnlyList<int> only, ref PieceTrees after)
-        {
             if (_before == null) return null;
             bool[] flags = null;
             int count = only?.Count ?? _neutral.Length;
+            (Vec3, Vec3)? region = null;
             for (int i = 0; i < count; i++)
             {
                 int v = only != null ? only[i] : i;
@@ -90,7 +83,7 @@ namespace ExpressionBasis.Solve
                 double radius = 2 * moved;
                 var (h0, t0) = Nearest(v, radius);
                 if (!h0.Found || !(Side(t0, h0, _neutral[v]) > 0)) continue;
-                after ??= new PieceTrees(shape, _before, _piece);
+                after ??= new PieceTrees(shape, _triangles, _pieceTriangles, region ??= Region(shape, moveTolerance, only));
                 var (h1, t1) = after.Closest(shape[v], radius, p);
                 if (!h1.Found) continue;
                 var d = shape[v] - h1.Point;
@@ -111,15 +104,10 @@ namespace ExpressionBasis.Solve
         /// </summary>
         public int PushOut(Vec3[] shape, bool[] push, IReadOnlyList<(int a, int b)> meeting = null)
         {
-            PieceTrees after = null;
-            return PushOut(shape, push, meeting, ref after);
-        }
-
-        /// <summary>As above, with the shape's trees from <see cref="Flags"/> (made here where null).</summary>
-        internal int PushOut(Vec3[] shape, bool[] push, IReadOnlyList<(int a, int b)> meeting, ref PieceTrees after)
-        {
             if (_before == null || push == null) return 0;
-            var trees = after ??= new PieceTrees(shape, _before, _piece);
+            var pushed = new List<int>();
+            for (int v = 0; v < push.Length; v++) if (push[v]) pushed.Add(v);
+            var trees = new PieceTrees(shape, _triangles, _pieceTriangles, Region(shape, 0, pushed));
             var moves = new Dictionary<int, Vec3>();
             Vec3? Out(Vec3 q, double moved, int piece)
             {
@@ -143,14 +131,33 @@ namespace ExpressionBasis.Solve
                     var to = Out(0.5 * (shape[a] + shape[b]), moved, _piece[a]);
                     if (to != null) moves[a] = moves[b] = to.Value;
                 }
-            var movedPieces = new HashSet<int>();
-            foreach (var kv in moves)
-            {
-                shape[kv.Key] = kv.Value; // after every query: the trees read shape
-                movedPieces.Add(_piece[kv.Key]);
-            }
-            trees.Moved(movedPieces);
+            foreach (var kv in moves) shape[kv.Key] = kv.Value; // after every query: the trees read shape
             return moves.Count;
+        }
+
+        /// <summary>Where a shape's queries can reach: the box of the vertices it moves by more
+        /// than <paramref name="moveTolerance"/> (of <paramref name="only"/>, or all), grown by twice
+        /// the largest such motion (a query's radius). The per-shape closest-point trees hold only
+        /// the triangles there: a blink's queries stay around the eyes, and a tree of the whole
+        /// skin rebuilt for every shape cost more than all the queries.</summary>
+        (Vec3 low, Vec3 high) Region(Vec3[] shape, double moveTolerance, IReadOnlyList<int> only)
+        {
+            var low = new Vec3(double.PositiveInfinity, double.PositiveInfinity, double.PositiveInfinity);
+            var high = -low;
+            double reach = 0;
+            int count = only?.Count ?? _neutral.Length;
+            for (int i = 0; i < count; i++)
+            {
+                int v = only != null ? only[i] : i;
+                if (_piece[v] < 0) continue;
+                double moved = (shape[v] - _neutral[v]).Length;
+                if (!(moved > moveTolerance)) continue;
+                low = Vec3.Min(low, shape[v]);
+                high = Vec3.Max(high, shape[v]);
+                reach = Math.Max(reach, moved);
+            }
+            var grow = new Vec3(2 * reach, 2 * reach, 2 * reach);
+            return (low - grow, high + grow);
         }
 
         /// <summary>+1 in front of the surface at the hit        /// <summary>+1 in front of the surface at the hit, −1 behind, 0 where it is unclear.</summary>
@@ -163,69 +170,56 @@ namespace ExpressionBasis.Solve
         }
     }
 
-    /// <summary>One closest-point tree per piece, made when first asked, with the pieces' boxes:
+    /// <summary>One closest-point tree per piece, built when first asked, with the pieces' boxes:
     /// "the nearest point on another piece" opens only the trees of pieces within reach, rather
-    /// than one tree whose boxes are full of the query's own piece. The neutral's trees are
-    /// built; a shape's are the neutral's refitted to the shape's positions
-    /// (<see cref="TriangleTree.Refit"/>), made once per shape and shared by its checks and its
-    /// push (<see cref="Moved"/> after vertices move).</summary>
+    /// than one tree whose boxes are full of the query's own piece.</summary>
     sealed class PieceTrees
     {
         readonly Vec3[] _p;
         readonly int[] _triangles;
-        readonly int[][] _pieceTriangles;
-        readonly PieceTrees _neutral;   // a shape's trees are refitted from these (null: built)
-        readonly Vec3[] _min, _max;     // per piece (NaN: no triangle)
+        readonly int[][] _kept;     // per piece: its triangles in the region
+        readonly Vec3[] _min, _max; // per piece: the box of those (NaN: none)
         readonly TriangleTree[] _trees;
 
-        /// <summary>The neutral's: <paramref name="pieceTriangles"/>, each piece's triangles.</summary>
-        public PieceTrees(Vec3[] positions, int[] triangles, int[][] pieceTriangles)
+        /// <param name="pieceTriangles">Each piece's triangles.</param>
+        /// <param name="region">Only triangles whose box meets this box (null: all).</param>
+        public PieceTrees(Vec3[] positions, int[] triangles, int[][] pieceTriangles, (Vec3 low, Vec3 high)? region = null)
         {
             _p = positions;
             _triangles = triangles;
-            _pieceTriangles = pieceTriangles;
             int pieces = pieceTriangles.Length;
             _trees = new TriangleTree[pieces];
+            _kept = new int[pieces][];
             _min = new Vec3[pieces];
             _max = new Vec3[pieces];
-            for (int q = 0; q < pieces; q++) Box(q);
-        }
-
-        /// <summary>A shape's: each piece's box the neutral's grown by the most any of its vertices
-        /// moves (<paramref name="vertexPiece"/>: each vertex's piece), a bound without a pass
-        /// over the triangles.</summary>
-        public PieceTrees(Vec3[] shape, PieceTrees neutral, int[] vertexPiece)
-        {
-            _p = shape;
-            _triangles = neutral._triangles;
-            _pieceTriangles = neutral._pieceTriangles;
-            _neutral = neutral;
-            int pieces = _pieceTriangles.Length;
-            _trees = new TriangleTree[pieces];
-            _min = new Vec3[pieces];
-            _max = new Vec3[pieces];
-            var most = new double[pieces];
-            var rest = neutral._p;
-            for (int v = 0; v < shape.Length; v++)
-            {
-                int q = vertexPiece[v];
-                if (q >= 0) most[q] = Math.Max(most[q], (shape[v] - rest[v]).Length);
-            }
+            var kept = new List<int>();
             for (int q = 0; q < pieces; q++)
             {
-                var grow = new Vec3(most[q], most[q], most[q]);
-                _min[q] = neutral._min[q] - grow;
-                _max[q] = neutral._max[q] + grow;
+                kept.Clear();
+                foreach (int t in pieceTriangles[q])
+                {
+                    if (region != null)
+                    {
+                        var (low, high) = region.Value;
+                        Vec3 a = positions[triangles[3 * t]], b = positions[triangles[3 * t + 1]], c = positions[triangles[3 * t + 2]];
+                        var tmin = Vec3.Min(a, Vec3.Min(b, c));
+                        var tmax = Vec3.Max(a, Vec3.Max(b, c));
+                        if (tmax.X < low.X || tmax.Y < low.Y || tmax.Z < low.Z || tmin.X > high.X || tmin.Y > high.Y || tmin.Z > high.Z) continue;
+                    }
+                    kept.Add(t);
+                }
+                _kept[q] = kept.ToArray();
+                Box(q);
             }
         }
 
         void Box(int q)
         {
             var nan = new Vec3(double.NaN, double.NaN, double.NaN);
-            if (_pieceTriangles[q].Length == 0) { _min[q] = _max[q] = nan; return; }
+            if (_kept[q].Length == 0) { _min[q] = _max[q] = nan; return; }
             var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
             var hi = -lo;
-            foreach (int t in _pieceTriangles[q])
+            foreach (int t in _kept[q])
                 for (int k = 0; k < 3; k++)
                 {
                     var x = _p[_triangles[3 * t + k]];
@@ -236,34 +230,17 @@ namespace ExpressionBasis.Solve
             _max[q] = hi;
         }
 
-        /// <summary>The positions of some vertices of <paramref name="pieces"/> changed: their boxes
-        /// anew, their trees made again when next asked.</summary>
-        public void Moved(IEnumerable<int> pieces)
-        {
-            foreach (int q in pieces)
-            {
-                if (q < 0) continue;
-                lock (_trees) _trees[q] = null;
-                Box(q);
-            }
-        }
-
         TriangleTree Tree(int q)
         {
-            if (_neutral != null)
-            {
-                var built = _neutral.Tree(q);
-                lock (_trees) return _trees[q] ??= built.Refit(_p);
-            }
             lock (_trees)
             {
                 if (_trees[q] != null) return _trees[q];
                 // The piece's own triangles only (hits are indices into this list; only their
                 // normals are used, from the same tree).
-                var own = new int[3 * _pieceTriangles[q].Length];
-                for (int i = 0; i < _pieceTriangles[q].Length; i++)
+                var own = new int[3 * _kept[q].Length];
+                for (int i = 0; i < _kept[q].Length; i++)
                 {
-                    int t = _pieceTriangles[q][i];
+                    int t = _kept[q][i];
                     own[3 * i] = _triangles[3 * t];
                     own[3 * i + 1] = _triangles[3 * t + 1];
                     own[3 * i + 2] = _triangles[3 * t + 2];
