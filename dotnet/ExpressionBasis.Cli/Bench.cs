@@ -157,8 +157,7 @@ runs as a child process, alone and then two copies at once (Linux: peak read fro
             long outBytes = job.WrittenFiles.Where(File.Exists).Sum(f => new FileInfo(f).Length);
             output.WriteLine($"read: {job.Request.ShapeFiles.Count + 2} OBJ files, {inBytes / 1e6:F0} MB, {inBytes / 1e6 / Math.Max(Get("read"), 1e-9):F0} MB/s; " +
                              $"write: {job.WrittenFiles.Count} files, {outBytes / 1e6:F0} MB, {outBytes / 1e6 / Math.Max(Get("write"), 1e-9):F0} MB/s");
-            if (File.Exists("/proc/loadavg"))
-                output.WriteLine($"load average (1, 5, 15 min): {string.Join(" ", File.ReadAllText("/proc/loadavg").Split(' ').Take(3))} on {Environment.ProcessorCount} cores");
+            output.WriteLine($"load average (1, 5, 15 min): {MachineLoad.Averages(3)} on {Environment.ProcessorCount} cores");
             double linear = Get("gradient operator") + Get("factorization") + Get("source gradients") + Get("solve");
             output.WriteLine($"operator + factorization + right-hand sides + solve: {linear:F3} s");
             output.WriteLine($"whole generate (read, solve, write): {wall.Elapsed.TotalSeconds:F3} s");

@@ -52,7 +52,7 @@ namespace ExpressionBasis.Cli
                 var (seconds, result) = Transfer(face, shapes, positions, triangles, c);
                 var last = c.Rounds.Last();
                 output.WriteLine($"{label}: {positions.Length} vertices, {triangles.Length / 3} triangles; M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
-                output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {Load()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {MachineLoad.Averages()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
                 WriteRounds(c, output);
                 output.WriteLine($"  transfer through M {seconds:F3} s = {seconds / referenceSeconds:F2}x the same-topology transfer");
                 foreach (var kv in result.Timings) output.WriteLine($"    {kv.Key,-20}{kv.Value,8:F3}");
@@ -67,19 +67,11 @@ namespace ExpressionBasis.Cli
                 double processor = (Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalSeconds;
                 var last = c.Rounds.Last();
                 output.WriteLine($"whole head ({full.VertexCount} vertices) onto re-tessellated, 4x vertices ({subdivided.Length}): M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
-                output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {Load()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {MachineLoad.Averages()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
                 WriteRounds(c, output);
             }
             output.WriteLine($"peak memory (working set): {Process.GetCurrentProcess().PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
             return 0;
-        }
-
-        /// <summary>The 1-minute load average where the system says it (the machine may be shared), else "?".</summary>
-        static string Load()
-        {
-            try { return File.ReadAllText("/proc/loadavg").Split(' ')[0]; }
-            catch (IOException) { return "?"; }
-            catch (UnauthorizedAccessException) { return "?"; }
         }
 
         /// <summary>The correspondence solver's rounds (the rest of the correspondence is building M).</summary>

@@ -31,19 +31,18 @@ namespace ExpressionBasis.Cli
                 var (source, shapes, target) = Build(ict, temp, err);
                 var neutral = ObjMesh.Read(source, keepLayout: false);
                 output.WriteLine($"ICT head subdivided twice: {neutral.VertexCount} vertices, {neutral.TriangleCount} triangles; {shapes.Count} expressions; cores {Environment.ProcessorCount}");
-                output.WriteLine($"load average before: {LoadAverage()}");
+                output.WriteLine($"load average before: {MachineLoad.Averages(3)}");
                 foreach (int copies in new[] { 1, 2 })
                 {
                     var runs = Enumerable.Range(0, copies).Select(i => Start(source, shapes, target, Path.Combine(temp, $"out{copies}-{i}"))).ToList();
                     var peaks = Watch(runs.Select(r => r.process).ToList());
                     for (int i = 0; i < copies; i++)
                     {
-                        var (process, clock) = runs[i];
-                        string log = process.StandardError.ReadToEnd();
+                        var (process, clock, log) = runs[i];
                         if (process.ExitCode != 0) { err.WriteLine(log); throw new InvalidOperationException($"generate exited {process.ExitCode}"); }
                         output.WriteLine($"{copies} at once, copy {i + 1}: peak working set {peaks[i] / 1048576.0:F0} MiB, process wall {clock.Elapsed.TotalSeconds:F1} s");
                     }
-                    output.WriteLine($"load average after: {LoadAverage()}");
+                    output.WriteLine($"load average after: {MachineLoad.Averages(3)}");
                 }
                 return 0;
             }
@@ -80,7 +79,7 @@ namespace ExpressionBasis.Cli
             return (source, shapes, target);
         }
 
-        static (Process process, Stopwatch clock) Start(string source, List<string> shapes, string target, string output)
+        static (Process process, Stopwatch clock, System.Text.StringBuilder log) Start(string source, List<string> shapes, string target, string output)
         {
             var info = new ProcessStartInfo(Environment.ProcessPath) { RedirectStandardError = true, RedirectStandardOutput = true, UseShellExecute = false };
             // The same program: under `dotnet expression-basis.dll` the host's path comes first.
@@ -90,9 +89,13 @@ namespace ExpressionBasis.Cli
             foreach (var s in shapes) info.ArgumentList.Add(s);
             var clock = Stopwatch.StartNew();
             var process = Process.Start(info);
+            // Both streams read as they come, so that a child that writes much never waits on a full pipe.
+            var log = new System.Text.StringBuilder();
             process.OutputDataReceived += (_, _) => { };
+            process.ErrorDataReceived += (_, e) => { if (e.Data != null) lock (log) log.AppendLine(e.Data); };
             process.BeginOutputReadLine();
-            return (process, clock);
+            process.BeginErrorReadLine();
+            return (process, clock, log);
         }
 
         /// <summary>Each process's VmHWM until all have exited.</summary>
@@ -120,12 +123,6 @@ namespace ExpressionBasis.Cli
             }
             foreach (var p in processes) p.WaitForExit();
             return peak;
-        }
-
-        static string LoadAverage()
-        {
-            try { return string.Join(" ", File.ReadAllText("/proc/loadavg").Split(' ').Take(3)); }
-            catch (IOException) { return "unknown"; }
         }
     }
 }

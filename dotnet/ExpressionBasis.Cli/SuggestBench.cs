@@ -20,14 +20,6 @@ namespace ExpressionBasis.Cli
     /// </summary>
     public static class SuggestBench
     {
-        /// <summary>The 1-minute load average where the system says it (the machine may be shared), else "?".</summary>
-        static string LoadAverage()
-        {
-            try { return File.ReadAllText("/proc/loadavg").Split(' ')[0]; }
-            catch (IOException) { return "?"; }
-            catch (UnauthorizedAccessException) { return "?"; }
-        }
-
         public static int Run(string ict, TextWriter output, TextWriter err)
         {
             var template = ObjMesh.Read(IctFolder.Neutral(ict), keepLayout: false);
@@ -59,7 +51,7 @@ namespace ExpressionBasis.Cli
                 double cpu = (process.TotalProcessorTime - cpuBefore).TotalSeconds;
                 if (code != 0) return code;
                 var report = (Dictionary<string, object>)JsonReader.Parse(File.ReadAllText(files["report.json"]), out _);
-                output.WriteLine(FormattableString.Invariant($"suggest-markers: {seconds:F2} s wall, {cpu:F2} s processor (goal < 5 s on 2 cores); load {LoadAverage()}"));
+                output.WriteLine(FormattableString.Invariant($"suggest-markers: {seconds:F2} s wall, {cpu:F2} s processor (goal < 5 s on 2 cores); load {MachineLoad.Averages()}"));
                 foreach (var kv in (Dictionary<string, object>)report["phases"])
                     output.WriteLine(string.Format(CultureInfo.InvariantCulture, "    {0,-20}{1,8:F3}", kv.Key, (double)kv.Value));
                 var rounds = ((List<object>)report["rounds"]).Cast<Dictionary<string, object>>().ToList();

@@ -1,4 +1,4 @@
-using System.Linq;
+using System.Collections.Generic;
 using System.Threading.Tasks;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
@@ -39,14 +39,21 @@ namespace ExpressionBasis.Landmarks
                 foreach (double r in Radii)
                 {
                     double radius = r * targetDiagonal;
-                    var within = Enumerable.Range(0, posed.Length)
-                        .Where(v => inFit[v] && posedNormals[v].LengthSquared > 0 && (posed[v] - posed[l]).Length < radius).ToList();
+                    // A plain loop, not LINQ, over every vertex for every landmark and radius (a weaker JIT, Mono's, keeps up).
+                    var within = new List<int>();
+                    for (int v = 0; v < posed.Length; v++)
+                        if (inFit[v] && posedNormals[v].LengthSquared > 0 && (posed[v] - posed[l]).Length < radius) within.Add(v);
                     if (within.Count < MinimumPatch) return;
                     // At most about MaximumPatch of them, spread over the index order (as the pose search samples): the wide neighbourhoods hold thousands.
                     int step = System.Math.Max(1, within.Count / MaximumPatch);
-                    var patch = within.Where((v, k) => k % step == 0).ToList();
-                    var points = patch.Select(v => posed[v]).ToArray();
-                    var icp = ScaledIcp.Run(points, patch.Select(v => posedNormals[v]).ToArray(), Bounds.Diagonal(points), target, transform, Rounds);
+                    var points = new List<Vec3>();
+                    var normals = new List<Vec3>();
+                    for (int k = 0; k < within.Count; k += step)
+                    {
+                        points.Add(posed[within[k]]);
+                        normals.Add(posedNormals[within[k]]);
+                    }
+                    var icp = ScaledIcp.Run(points, normals, Bounds.Diagonal(points), target, transform, Rounds);
                     if (!(icp.Residual < double.PositiveInfinity) || !(icp.Transform.Scale > 0) || !icp.Transform.Translation.IsFinite) return;
                     transform = icp.Transform;
                 }

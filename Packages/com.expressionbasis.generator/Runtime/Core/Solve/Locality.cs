@@ -80,10 +80,8 @@ namespace ExpressionBasis.Solve
             _deformation = PieceDeformation.PerPiece(piece, pieces, targetTriangles, alignedSource, deformedSource, sourceTriangles, map, weight);
         }
 
-        /// <summary>The template's motion at every target vertex for shape <paramref name="e"/>,
-        /// in the target's frame (zero where a vertex has no corresponding source point).</summary>
-        public Vec3[] TemplateMotion(int e) => TemplateMotion(_vertices, _source, _shapes[e], _align);
-
+        /// <summary>The template's motion at every target vertex, in the target's frame (zero where
+        /// a vertex has no corresponding source point).</summary>
         public static Vec3[] TemplateMotion(VertexCorrespondence vertices, Vec3[] source, Vec3[] shape, SimilarityTransform align)
         {
             var t = new Vec3[vertices.TargetVertexCount];
@@ -109,25 +107,20 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>Applies locality in place to one shape's solved positions <paramref name="x"/>.
-        /// Four passes over the vertices (the template's motion and its largest; the weights and
-        /// the still region's centroids; its covariances; the output), each reading arrays in
-        /// order: it runs for every shape of every transfer (issue 8's speed goal).</summary>
+        /// Each pass over the vertices does all it can (the template's motion and its largest; the
+        /// weights and the still region's centroids; its covariances; the output): it runs for
+        /// every shape of every transfer (issue 8's speed goal).</summary>
         public void Apply(Vec3[] x, int e)
         {
             int n = _target.Length;
             var start = _vertices.Start;
-            var sv = _vertices.SourceVertex;
-            var sw = _vertices.Weight;
-            var shape = _shapes[e];
             // 1. t(v), the template's motion in the target's frame times the piece's F, and |t(v)|.
-            var t = new Vec3[n];
+            var t = TemplateMotion(_vertices, _source, _shapes[e], _align);
             var length = new double[n];
             double max = 0;
             for (int v = 0; v < n; v++)
             {
-                var sum = Vec3.Zero;
-                for (int k = start[v]; k < start[v + 1]; k++) sum += sw[k] * (shape[sv[k]] - _source[sv[k]]);
-                var tv = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * _align.ApplyToVector(sum);
+                var tv = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * t[v];
                 t[v] = tv;
                 double l = tv.Length;
                 length[v] = l;

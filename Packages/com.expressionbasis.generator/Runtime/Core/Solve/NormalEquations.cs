@@ -91,7 +91,7 @@ namespace ExpressionBasis.Solve
         void AddTriangle(TargetGradientOperator op, int t, double w, in Mat3 s, Vec3[] x, double[] rx, double[] ry, double[] rz)
         {
             var tri = op.Triangles;
-            Vec3 s0 = new Vec3(s.M00, s.M01, s.M02), s1 = new Vec3(s.M10, s.M11, s.M12), s2 = new Vec3(s.M20, s.M21, s.M22);
+            Vec3 s0 = s.Row(0), s1 = s.Row(1), s2 = s.Row(2);
             int v0 = tri[3 * t], v1 = tri[3 * t + 1], v2 = tri[3 * t + 2];
             int c0 = Column[v0], c1 = Column[v1], c2 = Column[v2];
             Vec3 g0 = op.G[3 * t], g1 = op.G[3 * t + 1], g2 = op.G[3 * t + 2];

@@ -68,8 +68,8 @@ namespace ExpressionBasis.Solve
         /// <paramref name="only"/>: check these vertices only (null: all).</summary>
         public bool[] Flags(Vec3[] shape, double moveTolerance, bool strict, IReadOnlyList<int> only = null)
         {
-            PieceTrees after = null;
             if (_before == null) return null;
+            PieceTrees after = null;
             bool[] flags = null;
             int count = only?.Count ?? _neutral.Length;
             (Vec3, Vec3)? region = null;
@@ -209,25 +209,20 @@ namespace ExpressionBasis.Solve
                     kept.Add(t);
                 }
                 _kept[q] = kept.ToArray();
-                Box(q);
+                // The piece's box over the kept triangles (NaN: none kept).
+                var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
+                var hi = -lo;
+                foreach (int t in _kept[q])
+                    for (int k = 0; k < 3; k++)
+                    {
+                        var x = positions[triangles[3 * t + k]];
+                        lo = Vec3.Min(lo, x);
+                        hi = Vec3.Max(hi, x);
+                    }
+                if (_kept[q].Length == 0) lo = hi = new Vec3(double.NaN, double.NaN, double.NaN);
+                _min[q] = lo;
+                _max[q] = hi;
             }
-        }
-
-        void Box(int q)
-        {
-            var nan = new Vec3(double.NaN, double.NaN, double.NaN);
-            if (_kept[q].Length == 0) { _min[q] = _max[q] = nan; return; }
-            var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
-            var hi = -lo;
-            foreach (int t in _kept[q])
-                for (int k = 0; k < 3; k++)
-                {
-                    var x = _p[_triangles[3 * t + k]];
-                    lo = Vec3.Min(lo, x);
-                    hi = Vec3.Max(hi, x);
-                }
-            _min[q] = lo;
-            _max[q] = hi;
         }
 
         TriangleTree Tree(int q)
@@ -257,12 +252,10 @@ namespace ExpressionBasis.Solve
             TriangleTree bestTree = null;
             for (int q = 0; q < _trees.Length; q++)
             {
-                if (q == exclude) continue;
-                Vec3 min = _min[q], max = _max[q]; // changed only by Moved, on the thread that owns a shape's trees
-                if (double.IsNaN(min.X)) continue;
-                double dx = Math.Max(0, Math.Max(min.X - query.X, query.X - max.X));
-                double dy = Math.Max(0, Math.Max(min.Y - query.Y, query.Y - max.Y));
-                double dz = Math.Max(0, Math.Max(min.Z - query.Z, query.Z - max.Z));
+                if (q == exclude || double.IsNaN(_min[q].X)) continue;
+                double dx = Math.Max(0, Math.Max(_min[q].X - query.X, query.X - _max[q].X));
+                double dy = Math.Max(0, Math.Max(_min[q].Y - query.Y, query.Y - _max[q].Y));
+                double dz = Math.Max(0, Math.Max(_min[q].Z - query.Z, query.Z - _max[q].Z));
                 if (dx * dx + dy * dy + dz * dz >= best.Distance * best.Distance) continue;
                 var tree = Tree(q);
                 var hit = tree.Closest(query, Vec3.Zero, best.Distance);
