@@ -226,6 +226,122 @@ namespace ExpressionBasis.Solve
             return (order, value);
         }
 
+        /// <summary>
+        /// <see cref="ForwardSparse"/> for many sparse b at once (<paramref name="indices"/>[i],
+        /// <paramref name="values"/>[i]), each w_i returned without its exact zeros: the b are
+        /// ordered by where they enter the elimination tree, and solved <see cref="SparseBlockWidth"/>
+        /// at a time over the union of their reaches, so that each column of L on a shared path is
+        /// read once per block, not once per b (closure's rows lie side by side on the lids and the
+        /// lips: their paths to the root are nearly the same). Each w_i gets the same operations
+        /// in the same order as alone: a column outside its own reach holds zero and changes nothing.
+        /// </summary>
+        public (int[] index, double[] value)[] ForwardSparse(int[][] indices, double[][] values, ParallelOptions parallel)
+        {
+            int count = indices.Length;
+            var result = new (int[] index, double[] value)[count];
+            var inverse = _symbolic.Inverse;
+            var order = new int[count];
+            var first = new int[count];
+            for (int i = 0; i < count; i++)
+            {
+                order[i] = i;
+                int f = int.MaxValue;
+                foreach (int a in indices[i]) f = Math.Min(f, inverse[a]);
+                first[i] = f;
+            }
+            Array.Sort(first, order);
+            int blocks = (count + SparseBlockWidth - 1) / SparseBlockWidth;
+            Parallel.For(0, blocks, parallel, () => new SparseBlockScratch(Size), (block, _, scratch) =>
+            {
+                int from = block * SparseBlockWidth, to = Math.Min(count, from + SparseBlockWidth);
+                ForwardSparseBlock(order, from, to, indices, values, scratch, result);
+                return scratch;
+            }, _ => { });
+            return result;
+        }
+
+        /// <summary>Right-hand sides per block of <see cref="ForwardSparse(int[][], double[][], ParallelOptions)"/>.</summary>
+        public const int SparseBlockWidth = 8;
+
+        void ForwardSparseBlock(int[] order, int from, int to, int[][] indices, double[][] values, SparseBlockScratch scratch,
+                                (int[] index, double[] value)[] result)
+        {
+            var inverse = _symbolic.Inverse;
+            var parent = _symbolic.Parent;
+            var lp = _symbolic.LColumns;
+            var li = _rows;
+            var lx = _values;
+            int width = SparseBlockWidth, k = to - from;
+            var work = scratch.Work;
+            var mark = scratch.Mark;
+            if (++scratch.Stamp == int.MaxValue) { Array.Clear(mark, 0, mark.Length); scratch.Stamp = 1; }
+            int stamp = scratch.Stamp;
+            var reach = scratch.Reach;
+            reach.Clear();
+            for (int s = 0; s < k; s++)
+            {
+                var index = indices[order[from + s]];
+                var value = values[order[from + s]];
+                for (int t = 0; t < index.Length; t++)
+                {
+                    int j = inverse[index[t]];
+                    work[j * width + s] += value[t];
+                    for (; j != -1 && mark[j] != stamp; j = parent[j])
+                    {
+                        mark[j] = stamp;
+                        reach.Add(j);
+                    }
+                }
+            }
+            reach.Sort(); // a child comes before its parent in the tree
+            // Eight columns side by side, unrolled: the eight w_j stay in registers while the
+            // column of L streams by (slots past k hold zero throughout).
+            for (int q = 0; q < reach.Count; q++)
+            {
+                int j = reach[q];
+                int p0 = lp[j], p1 = lp[j + 1], bj = j * SparseBlockWidth;
+                double d = lx[p0];
+                double w0 = work[bj] /= d, w1 = work[bj + 1] /= d, w2 = work[bj + 2] /= d, w3 = work[bj + 3] /= d;
+                double w4 = work[bj + 4] /= d, w5 = work[bj + 5] /= d, w6 = work[bj + 6] /= d, w7 = work[bj + 7] /= d;
+                if (w0 == 0 && w1 == 0 && w2 == 0 && w3 == 0 && w4 == 0 && w5 == 0 && w6 == 0 && w7 == 0) continue;
+                for (int p = p0 + 1; p < p1; p++)
+                {
+                    int bi = li[p] * SparseBlockWidth;
+                    double l = lx[p];
+                    work[bi] -= l * w0; work[bi + 1] -= l * w1; work[bi + 2] -= l * w2; work[bi + 3] -= l * w3;
+                    work[bi + 4] -= l * w4; work[bi + 5] -= l * w5; work[bi + 6] -= l * w6; work[bi + 7] -= l * w7;
+                }
+            }
+            for (int s = 0; s < k; s++)
+            {
+                int nonzero = 0;
+                for (int q = 0; q < reach.Count; q++) if (work[reach[q] * width + s] != 0) nonzero++;
+                var index = new int[nonzero];
+                var value = new double[nonzero];
+                nonzero = 0;
+                for (int q = 0; q < reach.Count; q++)
+                {
+                    int at = reach[q] * width + s;
+                    if (work[at] == 0) continue;
+                    index[nonzero] = reach[q];
+                    value[nonzero++] = work[at];
+                    work[at] = 0;
+                }
+                result[order[from + s]] = (index, value);
+            }
+        }
+
+        /// <summary>One thread's working memory for a block of <see cref="ForwardSparse(int[][], double[][], ParallelOptions)"/>:
+        /// <see cref="SparseBlockWidth"/> dense columns side by side (all zero between calls), a stamp per position.</summary>
+        sealed class SparseBlockScratch
+        {
+            internal readonly double[] Work;
+            internal readonly int[] Mark;
+            internal int Stamp;
+            internal readonly List<int> Reach = new List<int>();
+            internal SparseBlockScratch(int size) { Work = new double[size * SparseBlockWidth]; Mark = new int[size]; }
+        }
+
         /// <summary>One thread's working memory for <see cref="ForwardSparse"/>: a dense column
         /// (all zero between calls) and a stamp per position for the reach.</summary>
         public sealed class SparseScratch

@@ -172,26 +172,31 @@ namespace ExpressionBasis.Solve
             var col = normal.Column;
             // Each row over the free columns (a row with no free vertex cannot be moved), then W_i.
             var live = new bool[rowCount];
-            var w = new (int[] index, double[] value)[rowCount];
-            Parallel.For(0, rowCount, parallel,
-                () => (sparse: system.Factor.NewSparseScratch(), index: new List<int>(6), value: new List<double>(6)),
-                (i, _, scratch) =>
+            var liveRows = new List<int>(rowCount);
+            var rowIndex = new List<int[]>(rowCount);
+            var rowValue = new List<double[]>(rowCount);
+            var index = new List<int>(6);
+            var value = new List<double>(6);
+            for (int i = 0; i < rowCount && system.Size > 0; i++)
+            {
+                index.Clear();
+                value.Clear();
+                for (int j = _start[i]; j < _start[i + 1]; j++)
                 {
-                    scratch.index.Clear();
-                    scratch.value.Clear();
-                    for (int j = _start[i]; j < _start[i + 1]; j++)
-                    {
-                        int f = col[_vertex[j]];
-                        if (f < 0) continue;
-                        scratch.index.Add(f);
-                        scratch.value.Add(_coefficient[j]);
-                    }
-                    if (scratch.index.Count == 0 || system.Size == 0) return scratch;
-                    live[i] = true;
-                    w[i] = system.Factor.ForwardSparse(scratch.index, scratch.value, scratch.sparse);
-                    return scratch;
-                },
-                _ => { });
+                    int f = col[_vertex[j]];
+                    if (f < 0) continue;
+                    index.Add(f);
+                    value.Add(_coefficient[j]);
+                }
+                if (index.Count == 0) continue;
+                live[i] = true;
+                liveRows.Add(i);
+                rowIndex.Add(index.ToArray());
+                rowValue.Add(value.ToArray());
+            }
+            var solved = system.Factor.ForwardSparse(rowIndex.ToArray(), rowValue.ToArray(), parallel);
+            var w = new (int[] index, double[] value)[rowCount];
+            for (int k = 0; k < liveRows.Count; k++) w[liveRows[k]] = solved[k];
             int liveCount = 0;
             foreach (bool l in live) if (l) liveCount++;
             Report.RowCount = liveCount;

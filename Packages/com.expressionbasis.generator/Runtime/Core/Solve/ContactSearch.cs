@@ -14,7 +14,7 @@ namespace ExpressionBasis.Solve
     {
         readonly Vec3[] _neutral;
         readonly ClosureOptions _options;
-        readonly bool[] _may;       // the vertices that may be in a pair
+        readonly int[] _may;        // the vertices that may be in a pair
         readonly int[] _piece;
         readonly EdgeLists _edges;
 
@@ -27,8 +27,10 @@ namespace ExpressionBasis.Solve
             _options = options;
             var used = new bool[neutral.Length];
             foreach (int t in triangles) used[t] = true;
-            for (int v = 0; v < neutral.Length; v++) used[v] &= only == null || only[v];
-            _may = used;
+            var may = new List<int>();
+            for (int v = 0; v < neutral.Length; v++)
+                if (used[v] && (only == null || only[v])) may.Add(v);
+            _may = may.ToArray();
             _piece = options.AcrossPieces ? null : MeshAdjacency.Pieces(neutral.Length, triangles, null, out _);
             _edges = new EdgeLists(neutral.Length, triangles);
         }
@@ -37,18 +39,17 @@ namespace ExpressionBasis.Solve
         public sealed class Worker
         {
             internal readonly double[] Motion;
-            internal readonly bool[] InBox;
             internal readonly int[] Taken;
+            internal readonly ContactGrid Coarse = new ContactGrid(), Fine = new ContactGrid();
             internal int Stamp;
             internal readonly SurfacePath Path;
-            internal readonly List<int> Starts = new List<int>(), Near = new List<int>();
+            internal readonly List<int> Starts = new List<int>(), InBox = new List<int>();
             internal readonly List<ContactPair> Candidates = new List<ContactPair>();
 
             internal Worker(ContactSearch search)
             {
                 int n = search._neutral.Length;
                 Motion = new double[n];
-                InBox = new bool[n];
                 Taken = new int[n];
                 Path = new SurfacePath(search._neutral, search._edges);
             }
@@ -78,10 +79,8 @@ namespace ExpressionBasis.Solve
             var motion = w.Motion;
             var starts = w.Starts;
             starts.Clear();
-            var may = _may;
-            for (int v = 0; v < n; v++)
+            foreach (int v in _may)
             {
-                if (!may[v]) continue;
                 double m = (shape[v] - neutral[v]).Length;
                 motion[v] = m;
                 if (m > mustMove) starts.Add(v);
@@ -97,38 +96,29 @@ namespace ExpressionBasis.Solve
             low -= grow;
             high += grow;
             var inBox = w.InBox;
-            for (int v = 0; v < n; v++)
+            inBox.Clear();
+            foreach (int v in _may)
             {
                 var p = shape[v];
-                inBox[v] = may[v] && p.X >= low.X && p.Y >= low.Y && p.Z >= low.Z && p.X <= high.X && p.Y <= high.Y && p.Z <= high.Z;
+                if (p.X >= low.X && p.Y >= low.Y && p.Z >= low.Z && p.X <= high.X && p.Y <= high.Y && p.Z <= high.Z) inBox.Add(v);
             }
             // Starts whose ball is at most a quarter of `touch` (those that move little: over half
             // of them on the ICT head) search a grid four times finer.
-            const int Fine = 4;
+            const int FineDivisions = 4;
+            double fineCell = touch / FineDivisions;
             bool needFine = false, needCoarse = false;
             foreach (int a in starts)
-                if (reach * motion[a] <= touch / Fine) needFine = true;
+                if (reach * motion[a] <= fineCell) needFine = true;
                 else needCoarse = true;
-            var coarse = needCoarse ? new PointGrid(shape, inBox, touch) : null;
-            var fine = needFine ? new PointGrid(shape, inBox, touch / Fine) : null;
+            if (needCoarse) w.Coarse.Build(inBox, shape, neutral, motion, _piece, touch);
+            if (needFine) w.Fine.Build(inBox, shape, neutral, motion, _piece, fineCell);
             var candidates = w.Candidates;
             candidates.Clear();
-            var near = w.Near;
             foreach (int a in starts)
             {
-                near.Clear();
                 double radius = Math.Min(touch, reach * motion[a]);
-                (radius <= touch / Fine ? fine : coarse).Within(shape[a], radius, near);
-                foreach (int b in near)
-                {
-                    if (b == a || (_piece != null && _piece[a] != _piece[b])) continue;
-                    if (motion[b] > motion[a] || (motion[b] == motion[a] && b < a)) continue; // looked at from b
-                    double d1 = (shape[a] - shape[b]).Length;
-                    if (d1 > touch) continue;
-                    double d0 = (neutral[a] - neutral[b]).Length;
-                    if (!(d0 > apart) || d1 > ratio * d0) continue;
-                    candidates.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
-                }
+                (radius <= fineCell ? w.Fine : w.Coarse).Candidates(a, shape[a], neutral[a], motion[a], _piece != null ? _piece[a] : 0,
+                                                                    radius, touch, apart, ratio, candidates);
             }
             // A bucket can hold two of the cells around a vertex: the same pair twice.
             candidates.Sort((p, q) => p.A != q.A ? p.A.CompareTo(q.A) : p.B.CompareTo(q.B));

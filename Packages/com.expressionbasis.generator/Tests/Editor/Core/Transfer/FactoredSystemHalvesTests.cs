@@ -97,6 +97,35 @@ namespace ExpressionBasis.Tests.Transfer
         }
 
         [Test]
+        public void ManySparseForwardSolvesInBlocksEqualEachAloneToTheLastBit()
+        {
+            var a = Matrix(30, 2, 7);
+            int n = a.ColumnCount;
+            var system = new FactoredSystem(a);
+            var random = new Random(3);
+            // 21 right-hand sides (two full blocks and a partial one), six entries each, some repeated.
+            int count = 2 * CholeskyFactor.SparseBlockWidth + 5;
+            var indices = new int[count][];
+            var values = new double[count][];
+            for (int i = 0; i < count; i++)
+            {
+                indices[i] = Enumerable.Range(0, 6).Select(_ => random.Next(n)).ToArray();
+                indices[i][5] = indices[i][0];
+                values[i] = Enumerable.Range(0, 6).Select(_ => random.NextDouble() - 0.5).ToArray();
+            }
+            var many = system.Factor.ForwardSparse(indices, values, new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = 2 });
+            var scratch = system.Factor.NewSparseScratch();
+            for (int i = 0; i < count; i++)
+            {
+                var (index, value) = system.Factor.ForwardSparse(indices[i], values[i], scratch);
+                var nonzero = Enumerable.Range(0, index.Length).Where(t => value[t] != 0).ToArray();
+                Assert.That(many[i].index, Is.EqualTo(nonzero.Select(t => index[t]).ToArray()), $"right-hand side {i}: pattern");
+                Assert.That(many[i].value, Is.EqualTo(nonzero.Select(t => value[t]).ToArray()), $"right-hand side {i}: values");
+                Assert.That(many[i].index.Length, Is.GreaterThan(0));
+            }
+        }
+
+        [Test]
         public void AMatrixThatIsNotPositiveDefiniteIsRefusedWithAMessage()
         {
             var coo = new CoordinateStorage<double>(2, 2, 3);
