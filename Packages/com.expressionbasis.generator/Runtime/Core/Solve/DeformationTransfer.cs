@@ -211,7 +211,11 @@ namespace ExpressionBasis.Solve
                                             fixedVertices.Piece, fixedVertices.ComponentCount, pinned,
                                             alignedSource, input.DeformedSource ?? target, input.SourceTriangles, map, weight,
                                             options.LocalityStill, options.LocalityFull);
-                Parallel.For(0, shapeCount, parallel, e => locality.Apply(result.Shapes[e], e));
+                Parallel.For(0, shapeCount, parallel, locality.NewScratch, (e, _, scratch) =>
+                {
+                    locality.Apply(result.Shapes[e], e, scratch);
+                    return scratch;
+                }, _ => { });
                 Phase("locality");
             }
             // ---- end locality ----

@@ -54,6 +54,8 @@ namespace ExpressionBasis.Solve
 
         readonly bool[] _pinned;
         readonly Mat3[] _deformation;
+        readonly int[] _sampled;   // the source vertices the correspondence samples, increasing
+        readonly int[] _compact;   // each correspondence entry's place in _sampled
 
         /// <param name="piece">Each target vertex's piece (−1: isolated), as <see cref="FixedVertices.Piece"/>.</param>
         /// <param name="pinned">Vertices held at the target neutral (pinning): left exactly there.</param>
@@ -78,7 +80,34 @@ namespace ExpressionBasis.Solve
             _still = still;
             _full = Math.Max(full, still);
             _deformation = PieceDeformation.PerPiece(piece, pieces, targetTriangles, alignedSource, deformedSource, sourceTriangles, map, weight);
+            // The template's displacement is read at the sampled source vertices only, gathered
+            // once per shape in source order into one compact array (a third of a head's vertices
+            // for a face), not twice per entry from two whole-head arrays at random.
+            var place = new int[source.Length];
+            for (int i = 0; i < place.Length; i++) place[i] = -1;
+            foreach (int s in vertices.SourceVertex) place[s] = 0;
+            var sampled = new List<int>();
+            for (int s = 0; s < place.Length; s++)
+                if (place[s] == 0) { place[s] = sampled.Count; sampled.Add(s); }
+            _sampled = sampled.ToArray();
+            _compact = new int[vertices.SourceVertex.Length];
+            for (int k = 0; k < _compact.Length; k++) _compact[k] = place[vertices.SourceVertex[k]];
         }
+
+        /// <summary>One thread's working memory for <see cref="Apply(Vec3[], int, Scratch)"/>, reused from shape to shape.</summary>
+        public sealed class Scratch
+        {
+            internal readonly Vec3[] Motion, Displacement;
+            internal readonly double[] Weight;
+            internal Scratch(int targetVertices, int sampledVertices)
+            {
+                Motion = new Vec3[targetVertices];
+                Weight = new double[targetVertices];
+                Displacement = new Vec3[sampledVertices];
+            }
+        }
+
+        public Scratch NewScratch() => new Scratch(_target.Length, _sampled.Length);
 
         /// <summary>The template's motion at every target vertex, in the target's frame (zero where
         /// a vertex has no corresponding source point).</summary>
@@ -110,17 +139,27 @@ namespace ExpressionBasis.Solve
         /// Each pass over the vertices does all it can (the template's motion and its largest; the
         /// weights and the still region's centroids; its covariances; the output): it runs for
         /// every shape of every transfer (issue 8's speed goal).</summary>
-        public void Apply(Vec3[] x, int e)
+        public void Apply(Vec3[] x, int e) => Apply(x, e, NewScratch());
+
+        /// <inheritdoc cref="Apply(Vec3[], int)"/>
+        public void Apply(Vec3[] x, int e, Scratch scratch)
         {
             int n = _target.Length;
             var start = _vertices.Start;
-            // 1. t(v), the template's motion in the target's frame times the piece's F, and |t(v)|.
-            var t = TemplateMotion(_vertices, _source, _shapes[e], _align);
-            var length = new double[n];
+            var sourceWeight = _vertices.Weight;
+            // 1. t(v), the template's motion in the target's frame (as TemplateMotion) times the
+            // piece's F, and |t(v)|.
+            var shape = _shapes[e];
+            var displacement = scratch.Displacement;
+            for (int c = 0; c < _sampled.Length; c++) displacement[c] = shape[_sampled[c]] - _source[_sampled[c]];
+            var t = scratch.Motion;
+            var length = scratch.Weight;
             double max = 0;
             for (int v = 0; v < n; v++)
             {
-                var tv = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * t[v];
+                var sum = Vec3.Zero;
+                for (int k = start[v]; k < start[v + 1]; k++) sum += sourceWeight[k] * displacement[_compact[k]];
+                var tv = _deformation[_piece[v] >= 0 ? _piece[v] : _pieces] * _align.ApplyToVector(sum);
                 t[v] = tv;
                 double l = tv.Length;
                 length[v] = l;
