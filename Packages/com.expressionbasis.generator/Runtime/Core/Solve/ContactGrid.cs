@@ -7,8 +7,8 @@ namespace ExpressionBasis.Solve
     /// <summary>
     /// The contact search's grid over one shape's vertices (<see cref="ContactSearch"/>): a
     /// uniform grid hashed into buckets like <see cref="PointGrid"/>, but each bucket's vertices
-    /// carry what the pair test reads — shape and neutral position, motion, piece — side by side,
-    /// and the test runs inside the scan. A ball query returns a few candidates instead of the
+    /// carry what the pair test reads — shape and neutral position, motion, piece — in one cache
+    /// line each, and the test runs inside the scan. A ball query returns a few candidates instead of the
     /// hundreds of same-surface neighbours around each moving vertex (1.17 M of them per transfer
     /// of the ICT head against 5,800 candidates), read from one run of memory each instead of four
     /// arrays at random. Rebuilt per shape into the same arrays: one per worker thread.
@@ -19,9 +19,14 @@ namespace ExpressionBasis.Solve
         int _mask;
         int[] _start = new int[1];
         int[] _bucketOf = new int[0];
-        int[] _index = new int[0], _piece = new int[0];
-        double[] _x = new double[0], _y = new double[0], _z = new double[0];
-        double[] _nx = new double[0], _ny = new double[0], _nz = new double[0], _motion = new double[0];
+        Entry[] _entry = new Entry[0];
+
+        /// <summary>One vertex as the pair test reads it: 64 bytes, one cache line.</summary>
+        struct Entry
+        {
+            public double X, Y, Z, Motion, NX, NY, NZ;
+            public int Index, Piece;
+        }
 
         /// <summary>Fills the grid with <paramref name="vertices"/> (their shape positions), cells
         /// of size <paramref name="cell"/>; <paramref name="piece"/> may be null (one piece).</summary>
@@ -34,14 +39,11 @@ namespace ExpressionBasis.Solve
             _mask = buckets - 1;
             if (_start.Length < buckets + 1) _start = new int[buckets + 1];
             else Array.Clear(_start, 0, buckets + 1);
-            if (_index.Length < count)
+            if (_entry.Length < count)
             {
-                int capacity = Math.Max(count, 2 * _index.Length);
+                int capacity = Math.Max(count, 2 * _entry.Length);
                 _bucketOf = new int[capacity];
-                _index = new int[capacity]; _piece = new int[capacity];
-                _x = new double[capacity]; _y = new double[capacity]; _z = new double[capacity];
-                _nx = new double[capacity]; _ny = new double[capacity]; _nz = new double[capacity];
-                _motion = new double[capacity];
+                _entry = new Entry[capacity];
             }
             for (int i = 0; i < count; i++)
             {
@@ -55,14 +57,14 @@ namespace ExpressionBasis.Solve
             for (int i = 0; i < count; i++)
             {
                 int v = vertices[i];
-                int k = _start[_bucketOf[i] + 1]++;
-                _index[k] = v;
-                _piece[k] = piece != null ? piece[v] : 0;
+                ref var entry = ref _entry[_start[_bucketOf[i] + 1]++];
+                entry.Index = v;
+                entry.Piece = piece != null ? piece[v] : 0;
                 var p = shape[v];
-                _x[k] = p.X; _y[k] = p.Y; _z[k] = p.Z;
+                entry.X = p.X; entry.Y = p.Y; entry.Z = p.Z;
                 var q = neutral[v];
-                _nx[k] = q.X; _ny[k] = q.Y; _nz[k] = q.Z;
-                _motion[k] = motion[v];
+                entry.NX = q.X; entry.NY = q.Y; entry.NZ = q.Z;
+                entry.Motion = motion[v];
             }
         }
 
@@ -96,15 +98,16 @@ namespace ExpressionBasis.Solve
                 int bucket = Bucket(i, j, k);
                 for (int q = _start[bucket], end = _start[bucket + 1]; q < end; q++)
                 {
-                    double dx = p.X - _x[q], dy = p.Y - _y[q], dz = p.Z - _z[q];
+                    ref var entry = ref _entry[q];
+                    double dx = p.X - entry.X, dy = p.Y - entry.Y, dz = p.Z - entry.Z;
                     double s2 = dx * dx + dy * dy + dz * dz;
                     if (s2 > r2) continue;
-                    double mb = _motion[q];
-                    int b = _index[q];
-                    if (mb > motion || (mb == motion && b <= a) || _piece[q] != piece) continue; // b == a, or looked at from b
+                    double mb = entry.Motion;
+                    int b = entry.Index;
+                    if (mb > motion || (mb == motion && b <= a) || entry.Piece != piece) continue; // b == a, or looked at from b
                     double d1 = Math.Sqrt(s2);
                     if (d1 > touch) continue;
-                    double ex = n.X - _nx[q], ey = n.Y - _ny[q], ez = n.Z - _nz[q];
+                    double ex = n.X - entry.NX, ey = n.Y - entry.NY, ez = n.Z - entry.NZ;
                     double d0 = Math.Sqrt(ex * ex + ey * ey + ez * ez);
                     if (!(d0 > apart) || d1 > ratio * d0) continue;
                     into.Add(new ContactPair(Math.Min(a, b), Math.Max(a, b), d0, d1));
