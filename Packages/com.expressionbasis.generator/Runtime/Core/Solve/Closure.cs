@@ -216,23 +216,18 @@ namespace ExpressionBasis.Solve
                 int m = rows.Count;
                 if (m == 0) return;
                 // A = Wᵀ W = C_e K⁻¹ C_eᵀ (symmetric positive semi-definite), a small ridge for repeated rows.
+                var shapeW = new (int[] index, double[] value)[m];
+                for (int i = 0; i < m; i++) shapeW[i] = w[rows[i]];
+                var gram = Gram(shapeW, system.Size);
                 var a = Matrix<double>.Build.Dense(m, m);
                 double trace = 0;
-                var dense = new double[system.Size]; // W_i scattered, for its dot products with the others
                 for (int i = 0; i < m; i++)
-                {
-                    var (index, value) = w[rows[i]];
-                    for (int q = 0; q < index.Length; q++) dense[index[q]] = value[q];
                     for (int j = 0; j <= i; j++)
                     {
-                        var (jIndex, jValue) = w[rows[j]];
-                        double s = 0;
-                        for (int q = 0; q < jIndex.Length; q++) s += dense[jIndex[q]] * jValue[q];
-                        a[i, j] = a[j, i] = s;
-                        if (i == j) trace += s;
+                        double g = gram[i * m + j];
+                        a[i, j] = a[j, i] = g;
+                        if (i == j) trace += g;
                     }
-                    for (int q = 0; q < index.Length; q++) dense[index[q]] = 0;
-                }
                 for (int i = 0; i < m; i++) a[i, i] += 1e-10 * trace / m;
                 var lu = a.LU();
                 var x = fixedPositions[e];
@@ -260,6 +255,58 @@ namespace ExpressionBasis.Solve
                 }
             });
             Report.SolveSeconds = clock.Elapsed.TotalSeconds;
+        }
+
+        /// <summary>
+        /// The lower triangle of Wᵀ W (row i, column j ≤ i at [i·m + j]) for sparse W_i: W_i
+        /// scattered once into a dense column, and its dot products with four W_j at a time, each
+        /// summed in its own entries' order (so the same bits as one at a time); four sums side by
+        /// side keep the processor busy where one waits for each addition before the next.
+        /// </summary>
+        static double[] Gram((int[] index, double[] value)[] rows, int size)
+        {
+            int m = rows.Length;
+            var gram = new double[m * m];
+            var dense = new double[size];
+            for (int i = 0; i < m; i++)
+            {
+                var (index, value) = rows[i];
+                for (int q = 0; q < index.Length; q++) dense[index[q]] = value[q];
+                int j = 0;
+                for (; j + 3 <= i; j += 4)
+                {
+                    var (i0, v0) = rows[j];
+                    var (i1, v1) = rows[j + 1];
+                    var (i2, v2) = rows[j + 2];
+                    var (i3, v3) = rows[j + 3];
+                    int common = Math.Min(Math.Min(i0.Length, i1.Length), Math.Min(i2.Length, i3.Length));
+                    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+                    for (int q = 0; q < common; q++)
+                    {
+                        s0 += dense[i0[q]] * v0[q];
+                        s1 += dense[i1[q]] * v1[q];
+                        s2 += dense[i2[q]] * v2[q];
+                        s3 += dense[i3[q]] * v3[q];
+                    }
+                    for (int q = common; q < i0.Length; q++) s0 += dense[i0[q]] * v0[q];
+                    for (int q = common; q < i1.Length; q++) s1 += dense[i1[q]] * v1[q];
+                    for (int q = common; q < i2.Length; q++) s2 += dense[i2[q]] * v2[q];
+                    for (int q = common; q < i3.Length; q++) s3 += dense[i3[q]] * v3[q];
+                    gram[i * m + j] = s0;
+                    gram[i * m + j + 1] = s1;
+                    gram[i * m + j + 2] = s2;
+                    gram[i * m + j + 3] = s3;
+                }
+                for (; j <= i; j++)
+                {
+                    var (jIndex, jValue) = rows[j];
+                    double s = 0;
+                    for (int q = 0; q < jIndex.Length; q++) s += dense[jIndex[q]] * jValue[q];
+                    gram[i * m + j] = s;
+                }
+                for (int q = 0; q < index.Length; q++) dense[index[q]] = 0;
+            }
+            return gram;
         }
 
         /// <summary>
