@@ -70,7 +70,7 @@ namespace ExpressionBasis.Cli
                 if (best.Closure != null)
                 {
                     int pairs = best.Closure.Pairs.Sum(p => p.Count), constraints = best.Closure.ConstraintCounts.Sum();
-                    output.WriteLine($"    closure: {pairs} contact pairs, {constraints} constraints, {best.Closure.RowCount} rows; plan {best.Closure.PlanSeconds:F3} s, solve {best.Closure.SolveSeconds:F3} s, check {best.Closure.CheckSeconds:F3} s");
+                    output.WriteLine($"    closure: {pairs} contact pairs, {constraints} constraints, {best.Closure.RowCount} rows; search {best.Closure.SearchSeconds:F3} s of work (from the start, beside the setup), plan {best.Closure.PlanSeconds:F3} s after the setup, solve {best.Closure.SolveSeconds:F3} s, check {best.Closure.CheckSeconds:F3} s");
                 }
             }
             return 0;

@@ -17,8 +17,13 @@ namespace ExpressionBasis.Solve
         public int[] ConstraintCounts { get; set; }
         /// <summary>Distinct constraint rows over all shapes: the solves of K⁻¹ Cᵀ it took.</summary>
         public int RowCount { get; set; }
-        /// <summary>Seconds: finding pairs and mapping them, and the constrained correction.</summary>
+        /// <summary>Seconds: the transfer's wait for the pairs and their mapping onto the target
+        /// (the search runs beside the target's setup where more than one thread is allowed,
+        /// <see cref="OverlappedContactSearch"/>), and the constrained correction.</summary>
         public double PlanSeconds { get; set; }
+        /// <summary>Seconds of contact search work, summed over the threads that did it (much of it
+        /// beside the setup, so not all of it in <see cref="PlanSeconds"/>).</summary>
+        public double SearchSeconds { get; set; }
         public double SolveSeconds { get; set; }
         /// <summary>Per shape with constraints: target vertices that pass through another piece's
         /// surface (<see cref="PassThrough"/>) where the template's vertices they sit on do not, and
@@ -82,25 +87,23 @@ namespace ExpressionBasis.Solve
             return used;
         }
 
-        /// <summary>Finds the contact pairs of every shape and maps them onto the target.</summary>
-        public static Closure Plan(TransferInput input, ClosureOptions options, SimilarityTransform align, double sourceDiagonal,
-                                   bool[] usedTargetTriangle, ParallelOptions parallel)
+        /// <summary>The contact search over the source (<see cref="OverlappedContactSearch"/> runs it
+        /// for every shape). Only the source pieces that are transferred (a triangle of theirs is in
+        /// M) can close anything on the target: a left-out piece (teeth, eyeballs, lashes without
+        /// markers) has no place there, and its contacts mapped to the nearest target surface would
+        /// pull the face.</summary>
+        internal static ContactSearch NewContactSearch(TransferInput input, ClosureOptions options) =>
+            new ContactSearch(input.SourceNeutral, input.SourceTriangles, options, TransferredSourceVertices(input));
+
+        /// <summary>Maps every shape's contact pairs (<paramref name="search"/>, joined here) onto the target.</summary>
+        internal static Closure Plan(TransferInput input, OverlappedContactSearch search, SimilarityTransform align, bool[] usedTargetTriangle)
         {
             var clock = System.Diagnostics.Stopwatch.StartNew();
             var shapes = input.SourceShapes;
             var source = input.SourceNeutral;
             var closure = new Closure(shapes.Count);
-            var pairs = new List<ContactPair>[shapes.Count];
-            // Only the source pieces that are transferred (a triangle of theirs is in M) can close
-            // anything on the target: a left-out piece (teeth, eyeballs, lashes without markers) has
-            // no place there, and its contacts mapped to the nearest target surface would pull the face.
-            var transferred = TransferredSourceVertices(input);
-            var search = new ContactSearch(source, input.SourceTriangles, options, transferred);
-            Parallel.For(0, shapes.Count, parallel, search.NewWorker, (e, _, worker) =>
-            {
-                pairs[e] = search.Find(shapes[e], sourceDiagonal, worker);
-                return worker;
-            }, _ => { });
+            var pairs = search.Join();
+            closure.Report.SearchSeconds = search.WorkSeconds;
             closure.Report.Pairs = pairs;
             closure.Report.ConstraintCounts = new int[shapes.Count];
 
@@ -194,9 +197,12 @@ namespace ExpressionBasis.Solve
                 rowIndex.Add(index.ToArray());
                 rowValue.Add(value.ToArray());
             }
-            var solved = system.Factor.ForwardSparse(rowIndex.ToArray(), rowValue.ToArray(), parallel);
             var w = new (int[] index, double[] value)[rowCount];
-            for (int k = 0; k < liveRows.Count; k++) w[liveRows[k]] = solved[k];
+            if (liveRows.Count > 0)
+            {
+                var solved = system.Factor.ForwardSparse(rowIndex.ToArray(), rowValue.ToArray(), parallel);
+                for (int k = 0; k < liveRows.Count; k++) w[liveRows[k]] = solved[k];
+            }
             int liveCount = 0;
             foreach (bool l in live) if (l) liveCount++;
             Report.RowCount = liveCount;

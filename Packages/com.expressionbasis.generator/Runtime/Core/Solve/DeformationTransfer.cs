@@ -73,6 +73,11 @@ namespace ExpressionBasis.Solve
             var alignedSource = align.Apply(source);
             Phase("align");
 
+            // Closure's contact search reads the template alone: it starts now, beside the setup below.
+            var contactSearch = options.Closure != null
+                ? new OverlappedContactSearch(input, options.Closure, sourceDiagonal, options.DegreeOfParallelism, cancel)
+                : null;
+
             // Equations (2)–(5) on the target, equation (1)'s V⁻¹ on the source.
             progress?.Invoke("gradient operator", 0);
             var op = new TargetGradientOperator(target, input.TargetTriangles, targetDiagonal);
@@ -112,6 +117,19 @@ namespace ExpressionBasis.Solve
             var normal = new NormalEquations(op, map, weight, fixedVertices, coverage.IdentityWeight);
             result.FreeVertexCount = normal.FreeCount;
             Phase("gradient operator");
+
+            // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
+            // equality constraints on the same factorization. Off when options.Closure is null.
+            // Planned here, where the search that began beside the setup is joined, before the
+            // factorization's and the gradients' parallel loops need every allowed thread.
+            Closure closure = null;
+            if (contactSearch != null)
+            {
+                progress?.Invoke("closure", 0);
+                closure = Closure.Plan(input, contactSearch, align, usedTriangle);
+                result.Closure = closure.Report;
+                Phase("closure");
+            }
 
             progress?.Invoke("factorization", 0);
             var system = new FactoredSystem(normal.Matrix, options.Threads);
@@ -156,17 +174,8 @@ namespace ExpressionBasis.Solve
             if (options.KeepLinearSystem)
                 result.LinearSystem = new LinearSystem { Matrix = normal.Matrix?.Clone(true), RightHandSides = Array.ConvertAll(columns, c => (double[])c.Clone()) };
 
-            // ---- Closure (issue 8; Closure.cs): contact pairs of the source met on the target, as
-            // equality constraints on the same factorization, applied between the two halves of
-            // the solve. Off when options.Closure is null.
-            Closure closure = null;
-            if (options.Closure != null)
-            {
-                progress?.Invoke("closure", 0);
-                closure = Closure.Plan(input, options.Closure, align, sourceDiagonal, usedTriangle, parallel);
-                result.Closure = closure.Report;
-                Phase("closure");
-            }
+            // ---- Closure (issue 8; Closure.cs): the constraints planned above, applied between the
+            // two halves of the solve.
 
             progress?.Invoke("solve", 0);
             if (closure == null) system.SolveInPlace(columns, options.Threads);
