@@ -54,6 +54,7 @@ namespace ExpressionBasis.Solve
     /// </summary>
     public sealed class Closure
     {
+
         // Constraint rows over target vertices: row i is Σ Coefficient[j] x[Vertex[j]], j in Start[i]..Start[i+1].
         readonly List<int> _start = new List<int> { 0 };
         readonly List<int> _vertex = new List<int>();
@@ -417,14 +418,11 @@ namespace ExpressionBasis.Solve
                 if (constrained[v]) { low = Vec3.Min(low, target[v]); high = Vec3.Max(high, target[v]); }
             low -= new Vec3(reach, reach, reach);
             high += new Vec3(reach, reach, reach);
-            var found = new List<int>();
             for (int v = 0; v < target.Length; v++)
             {
                 var p = target[v];
                 if (p.X < low.X || p.Y < low.Y || p.Z < low.Z || p.X > high.X || p.Y > high.Y || p.Z > high.Z) continue;
-                found.Clear();
-                grid.Within(p, reach, found);
-                if (found.Count > 0) near.Add(v);
+                if (grid.AnyWithin(p, reach)) near.Add(v);
             }
             return near;
         }

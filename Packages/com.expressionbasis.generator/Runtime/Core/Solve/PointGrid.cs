@@ -62,9 +62,31 @@ namespace ExpressionBasis.Solve
             return (int)(h >> 32) & _mask;
         }
 
+        /// <summary>Whether any point lies within <paramref name="radius"/> (at most the cell size)
+        /// of p: <see cref="Within"/>'s test, stopping at the first.</summary>
+        public bool AnyWithin(Vec3 p, double radius)
+        {
+            double r2 = radius * radius;
+            long x0 = (long)Math.Floor((p.X - radius) * _inverseCell), x1 = (long)Math.Floor((p.X + radius) * _inverseCell);
+            long y0 = (long)Math.Floor((p.Y - radius) * _inverseCell), y1 = (long)Math.Floor((p.Y + radius) * _inverseCell);
+            long z0 = (long)Math.Floor((p.Z - radius) * _inverseCell), z1 = (long)Math.Floor((p.Z + radius) * _inverseCell);
+            for (long i = x0; i <= x1; i++)
+            for (long j = y0; j <= y1; j++)
+            for (long k = z0; k <= z1; k++)
+            {
+                int b = Bucket(i, j, k);
+                for (int q = _start[b], end = _start[b + 1]; q < end; q++)
+                {
+                    double dx = _x[q] - p.X, dy = _y[q] - p.Y, dz = _z[q] - p.Z;
+                    if (dx * dx + dy * dy + dz * dz <= r2) return true;
+                }
+            }
+            return false;
+        }
+
         /// <summary>Adds to <paramref name="found"/> every point within <paramref name="radius"/>
-        /// (at most the cell size) of p: the cells the ball around p overlaps, at most two per
-        /// axis (eight, not the 27 around p's own cell).</summary>
+        /// (at most the cell size) of p: the cells the ball around p overlaps (up to three per axis,
+        /// two where the radius is at most half a cell).</summary>
         public void Within(Vec3 p, double radius, List<int> found)
         {
             double r2 = radius * radius;
