@@ -79,6 +79,67 @@ namespace ExpressionBasis.Correspondence
             }
         }
 
+        /// <summary>
+        /// The same tree over the same triangles at new <paramref name="positions"/> (an expression
+        /// of the mesh the tree was built on, no vertex farther than <paramref name="moved"/> from
+        /// where it was), for queries whose balls lie inside the box [<paramref name="low"/>,
+        /// <paramref name="high"/>]: the nodes keep their triangles and only their boxes are
+        /// recomputed, bottom-up, so it costs a pass over the triangles and no sorting; a subtree
+        /// whose old box, grown by <paramref name="moved"/>, misses the query box cannot hold a
+        /// point a query finds, and is left out without reading its triangles. The queries find
+        /// the same closest points as in a tree built anew, save which of two triangles at exactly
+        /// the same distance is returned.
+        /// </summary>
+        public TriangleTree Refit(Vec3[] positions, Vec3 low, Vec3 high, double moved) => new TriangleTree(this, positions, low, high, moved);
+
+        TriangleTree(TriangleTree built, Vec3[] positions, Vec3 low, Vec3 high, double moved)
+        {
+            _p = positions;
+            _tri = built._tri;
+            _order = built._order;
+            _depth = built._depth;
+            _normal = new Vec3[_tri.Length / 3];
+            _corner = new Vec3[3 * _order.Length];
+            _placeNormal = new Vec3[_order.Length];
+            _nodes = (Node[])built._nodes.Clone();
+            if (_nodes.Length > 0) Refit(0, low - new Vec3(moved, moved, moved), high + new Vec3(moved, moved, moved));
+        }
+
+        /// <summary>Node k's box at the new positions, its subtree's first; an empty box (never
+        /// opened) where its old box misses [low, high] (the query box grown by the largest move).</summary>
+        void Refit(int k, Vec3 low, Vec3 high)
+        {
+            ref var node = ref _nodes[k];
+            if (node.Max.X < low.X || node.Max.Y < low.Y || node.Max.Z < low.Z || node.Min.X > high.X || node.Min.Y > high.Y || node.Min.Z > high.Z)
+            {
+                node.Min = new Vec3(double.PositiveInfinity, double.PositiveInfinity, double.PositiveInfinity);
+                node.Max = -node.Min;
+                return;
+            }
+            if (node.Left >= 0)
+            {
+                Refit(node.Left, low, high);
+                Refit(node.Right, low, high);
+                node.Min = Vec3.Min(_nodes[node.Left].Min, _nodes[node.Right].Min);
+                node.Max = Vec3.Max(_nodes[node.Left].Max, _nodes[node.Right].Max);
+                return;
+            }
+            Vec3 lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue), hi = -lo;
+            for (int i = node.Start; i < node.Start + node.Count; i++)
+            {
+                int t = _order[i];
+                Vec3 a = _p[_tri[3 * t]], b = _p[_tri[3 * t + 1]], c = _p[_tri[3 * t + 2]];
+                _corner[3 * i] = a;
+                _corner[3 * i + 1] = b;
+                _corner[3 * i + 2] = c;
+                _placeNormal[i] = _normal[t] = Vec3.Cross(b - a, c - a).Normalized();
+                lo = Vec3.Min(lo, Vec3.Min(a, Vec3.Min(b, c)));
+                hi = Vec3.Max(hi, Vec3.Max(a, Vec3.Max(b, c)));
+            }
+            node.Min = lo;
+            node.Max = hi;
+        }
+
         static int NodeCount(int count) => count <= LeafSize ? 1 : 1 + NodeCount(count / 2) + NodeCount(count - count / 2);
 
         public Vec3 Normal(int triangle) => _normal[triangle];

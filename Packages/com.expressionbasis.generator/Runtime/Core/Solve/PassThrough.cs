@@ -1,5 +1,6 @@
 using System;
 using System.Collections.Generic;
+using System.Threading;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
 
@@ -20,9 +21,17 @@ namespace ExpressionBasis.Solve
         readonly int[] _triangles, _piece;
         readonly int[][] _pieceTriangles; // each piece's triangles
         readonly PieceTrees _before;
-        readonly object _lock = new object();
-        readonly Dictionary<int, (SurfacePoint hit, TriangleTree tree)> _nearest = new Dictionary<int, (SurfacePoint, TriangleTree)>(); // per vertex, in the neutral
-        readonly double[] _radius; // the radius each _nearest entry was searched with
+        readonly Known[] _nearest; // per vertex, in the neutral: the closest point on another piece, and the radius it was searched in
+
+        /// <summary>One vertex's cached neutral search, replaced whole (a reference is read or
+        /// written at once, so threads need no lock; two that search the same vertex at once
+        /// both store a correct answer).</summary>
+        sealed class Known
+        {
+            public double Radius;
+            public SurfacePoint Hit;
+            public TriangleTree Tree;
+        }
 
         /// <summary><paramref name="piece"/>: each vertex's piece (−1: none).</summary>
         public PassThrough(Vec3[] neutral, int[] triangles, int[] piece, int pieceCount)
@@ -42,7 +51,7 @@ namespace ExpressionBasis.Solve
                 if (q >= 0) _pieceTriangles[q][count[q]++] = t;
             }
             if (pieceCount >= 2) _before = new PieceTrees(neutral, triangles, _pieceTriangles);
-            _radius = new double[neutral.Length];
+            _nearest = new Known[neutral.Length];
         }
 
         /// <summary>The vertex's closest point on another piece in the neutral within
@@ -50,15 +59,14 @@ namespace ExpressionBasis.Solve
         /// far) for all shapes.</summary>
         (SurfacePoint hit, TriangleTree tree) Nearest(int v, double radius)
         {
-            lock (_lock)
-                if (_radius[v] >= radius && _nearest.TryGetValue(v, out var known))
-                    return known.hit.Found && known.hit.Distance < radius ? known : (new SurfacePoint { Triangle = -1 }, null);
-            var found = _before.Closest(_neutral[v], 2 * radius, _piece[v]);
-            lock (_lock)
+            var known = Volatile.Read(ref _nearest[v]);
+            if (known == null || known.Radius < radius)
             {
-                if (2 * radius > _radius[v]) { _radius[v] = 2 * radius; _nearest[v] = found; }
+                var (hit, tree) = _before.Closest(_neutral[v], 2 * radius, _piece[v]);
+                known = new Known { Radius = 2 * radius, Hit = hit, Tree = tree };
+                Volatile.Write(ref _nearest[v], known);
             }
-            return found.hit.Found && found.hit.Distance < radius ? found : (new SurfacePoint { Triangle = -1 }, null);
+            return known.Hit.Found && known.Hit.Distance < radius ? (known.Hit, known.Tree) : (new SurfacePoint { Triangle = -1 }, null);
         }
 
         /// <summary>The vertices of <paramref name="shape"/> that pass through another piece's
@@ -72,7 +80,6 @@ namespace ExpressionBasis.Solve
             PieceTrees after = null;
             bool[] flags = null;
             int count = only?.Count ?? _neutral.Length;
-            (Vec3, Vec3)? region = null;
             for (int i = 0; i < count; i++)
             {
                 int v = only != null ? only[i] : i;
@@ -83,7 +90,7 @@ namespace ExpressionBasis.Solve
                 double radius = 2 * moved;
                 var (h0, t0) = Nearest(v, radius);
                 if (!h0.Found || !(Side(t0, h0, _neutral[v]) > 0)) continue;
-                after ??= new PieceTrees(shape, _triangles, _pieceTriangles, region ??= Region(shape, moveTolerance, only));
+                after ??= new PieceTrees(_before, shape, Region(shape, moveTolerance, only));
                 var (h1, t1) = after.Closest(shape[v], radius, p);
                 if (!h1.Found) continue;
                 var d = shape[v] - h1.Point;
@@ -107,7 +114,7 @@ namespace ExpressionBasis.Solve
             if (_before == null || push == null) return 0;
             var pushed = new List<int>();
             for (int v = 0; v < push.Length; v++) if (push[v]) pushed.Add(v);
-            var trees = new PieceTrees(shape, _triangles, _pieceTriangles, Region(shape, 0, pushed));
+            var trees = new PieceTrees(_before, shape, Region(shape, 0, pushed));
             var moves = new Dictionary<int, Vec3>();
             Vec3? Out(Vec3 q, double moved, int piece)
             {
@@ -137,9 +144,8 @@ namespace ExpressionBasis.Solve
 
         /// <summary>Where a shape's queries can reach: the box of the vertices it moves by more
         /// than <paramref name="moveTolerance"/> (of <paramref name="only"/>, or all), grown by twice
-        /// the largest such motion (a query's radius). The per-shape closest-point trees hold only
-        /// the triangles there: a blink's queries stay around the eyes, and a tree of the whole
-        /// skin rebuilt for every shape cost more than all the queries.</summary>
+        /// the largest such motion (a query's radius). The per-shape trees need only what lies
+        /// there: a blink's queries stay around the eyes.</summary>
         (Vec3 low, Vec3 high) Region(Vec3[] shape, double moveTolerance, IReadOnlyList<int> only)
         {
             var low = new Vec3(double.PositiveInfinity, double.PositiveInfinity, double.PositiveInfinity);
@@ -172,61 +178,120 @@ namespace ExpressionBasis.Solve
 
     /// <summary>One closest-point tree per piece, built when first asked, with the pieces' boxes:
     /// "the nearest point on another piece" opens only the trees of pieces within reach, rather
-    /// than one tree whose boxes are full of the query's own piece.</summary>
+    /// than one tree whose boxes are full of the query's own piece. A shape's trees are the
+    /// neutral's refitted (<see cref="TriangleTree.Refit"/>): a pass over a piece's triangles
+    /// instead of a build (the sorting of which cost most of closure's check on the ICT job).</summary>
     sealed class PieceTrees
     {
         readonly Vec3[] _p;
         readonly int[] _triangles;
-        readonly int[][] _kept;     // per piece: its triangles in the region
+        readonly int[][] _kept;     // per piece: its triangles
         readonly Vec3[] _min, _max; // per piece: the box of those (NaN: none)
         readonly TriangleTree[] _trees;
+        readonly PieceTrees _neutral; // for a shape's trees: the neutral's, refitted
+        readonly (Vec3 low, Vec3 high) _region; // ... for queries there
+        readonly double[] _moved;     // ... and each piece's largest move from the neutral
+        int[][] _vertices;            // the neutral's: each piece's vertices
 
         /// <param name="pieceTriangles">Each piece's triangles.</param>
-        /// <param name="region">Only triangles whose box meets this box (null: all).</param>
-        public PieceTrees(Vec3[] positions, int[] triangles, int[][] pieceTriangles, (Vec3 low, Vec3 high)? region = null)
+        public PieceTrees(Vec3[] positions, int[] triangles, int[][] pieceTriangles)
         {
             _p = positions;
             _triangles = triangles;
             int pieces = pieceTriangles.Length;
             _trees = new TriangleTree[pieces];
-            _kept = new int[pieces][];
+            _kept = pieceTriangles;
             _min = new Vec3[pieces];
             _max = new Vec3[pieces];
-            var kept = new List<int>();
+            for (int q = 0; q < pieces; q++) (_min[q], _max[q]) = Box(positions, triangles, _kept[q]);
+        }
+
+        /// <summary>The trees of <paramref name="neutral"/> at a shape's <paramref name="positions"/>,
+        /// each refitted when first asked, for queries inside <paramref name="region"/>.</summary>
+        public PieceTrees(PieceTrees neutral, Vec3[] positions, (Vec3 low, Vec3 high) region)
+        {
+            _p = positions;
+            _triangles = neutral._triangles;
+            _neutral = neutral;
+            _kept = neutral._kept;
+            _region = region;
+            int pieces = _kept.Length;
+            _trees = new TriangleTree[pieces];
+            _min = new Vec3[pieces];
+            _max = new Vec3[pieces];
+            _moved = new double[pieces];
+            // Each piece's box and largest move, over its vertices.
+            var vertices = neutral.PieceVertices();
             for (int q = 0; q < pieces; q++)
             {
-                kept.Clear();
-                foreach (int t in pieceTriangles[q])
-                {
-                    if (region != null)
-                    {
-                        var (low, high) = region.Value;
-                        Vec3 a = positions[triangles[3 * t]], b = positions[triangles[3 * t + 1]], c = positions[triangles[3 * t + 2]];
-                        var tmin = Vec3.Min(a, Vec3.Min(b, c));
-                        var tmax = Vec3.Max(a, Vec3.Max(b, c));
-                        if (tmax.X < low.X || tmax.Y < low.Y || tmax.Z < low.Z || tmin.X > high.X || tmin.Y > high.Y || tmin.Z > high.Z) continue;
-                    }
-                    kept.Add(t);
-                }
-                _kept[q] = kept.ToArray();
-                // The piece's box over the kept triangles (NaN: none kept).
+                if (vertices[q].Length == 0) { _min[q] = _max[q] = new Vec3(double.NaN, double.NaN, double.NaN); continue; }
                 var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
                 var hi = -lo;
-                foreach (int t in _kept[q])
-                    for (int k = 0; k < 3; k++)
-                    {
-                        var x = positions[triangles[3 * t + k]];
-                        lo = Vec3.Min(lo, x);
-                        hi = Vec3.Max(hi, x);
-                    }
-                if (_kept[q].Length == 0) lo = hi = new Vec3(double.NaN, double.NaN, double.NaN);
+                double moved = 0;
+                foreach (int v in vertices[q])
+                {
+                    var x = positions[v];
+                    lo = Vec3.Min(lo, x);
+                    hi = Vec3.Max(hi, x);
+                    moved = Math.Max(moved, (x - neutral._p[v]).Length);
+                }
                 _min[q] = lo;
                 _max[q] = hi;
+                _moved[q] = moved;
             }
+        }
+
+        /// <summary>Each piece's vertices (those of its triangles), made once.</summary>
+        int[][] PieceVertices()
+        {
+            lock (_trees)
+            {
+                if (_vertices != null) return _vertices;
+                var seen = new int[_p.Length];
+                var result = new int[_kept.Length][];
+                var list = new List<int>();
+                for (int q = 0; q < _kept.Length; q++)
+                {
+                    list.Clear();
+                    foreach (int t in _kept[q])
+                        for (int k = 0; k < 3; k++)
+                        {
+                            int v = _triangles[3 * t + k];
+                            if (seen[v] == q + 1) continue;
+                            seen[v] = q + 1;
+                            list.Add(v);
+                        }
+                    result[q] = list.ToArray();
+                }
+                return _vertices = result;
+            }
+        }
+
+        /// <summary>The box of <paramref name="triangles"/> (NaN: none).</summary>
+        static (Vec3 min, Vec3 max) Box(Vec3[] positions, int[] triangles, int[] kept)
+        {
+            if (kept.Length == 0) return (new Vec3(double.NaN, double.NaN, double.NaN), new Vec3(double.NaN, double.NaN, double.NaN));
+            var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
+            var hi = -lo;
+            foreach (int t in kept)
+                for (int k = 0; k < 3; k++)
+                {
+                    var x = positions[triangles[3 * t + k]];
+                    lo = Vec3.Min(lo, x);
+                    hi = Vec3.Max(hi, x);
+                }
+            return (lo, hi);
         }
 
         TriangleTree Tree(int q)
         {
+            var made = Volatile.Read(ref _trees[q]); // built once, then read by every thread without the lock
+            if (made != null) return made;
+            if (_neutral != null)
+            {
+                var refitted = _neutral.Tree(q).Refit(_p, _region.low, _region.high, _moved[q]); // the neutral's lock, not this one's, while it builds
+                lock (_trees) return _trees[q] ??= refitted;
+            }
             lock (_trees)
             {
                 if (_trees[q] != null) return _trees[q];
@@ -240,7 +305,9 @@ namespace ExpressionBasis.Solve
                     own[3 * i + 1] = _triangles[3 * t + 1];
                     own[3 * i + 2] = _triangles[3 * t + 2];
                 }
-                return _trees[q] = new TriangleTree(_p, own);
+                var tree = new TriangleTree(_p, own);
+                Volatile.Write(ref _trees[q], tree);
+                return tree;
             }
         }
 
