@@ -143,10 +143,18 @@ namespace ExpressionBasis.Unity.Tests
             var update = (System.Action)System.Delegate.CreateDelegate(typeof(System.Action), player,
                 typeof(ExpressionBasisPlayer).GetMethod("Update", BindingFlags.Instance | BindingFlags.NonPublic));
             update(); // warm up
-            long before = System.GC.GetAllocatedBytesForCurrentThread();
-            for (int i = 0; i < 100; i++) update();
-            long allocated = System.GC.GetAllocatedBytesForCurrentThread() - before;
-            Assert.That(allocated, Is.EqualTo(0), "bytes allocated by 100 frames");
+            // The fewest bytes over five runs of 100 frames: a frame that allocates shows in every
+            // run, while the runtime's own once-only work on this thread (.NET's tiered compilation
+            // counts a method's calls, then allocates a few bytes as it queues the faster code)
+            // shows in one, when the machine is slow enough for counting to start mid-test.
+            long fewest = long.MaxValue;
+            for (int run = 0; run < 5; run++)
+            {
+                long before = System.GC.GetAllocatedBytesForCurrentThread();
+                for (int i = 0; i < 100; i++) update();
+                fewest = System.Math.Min(fewest, System.GC.GetAllocatedBytesForCurrentThread() - before);
+            }
+            Assert.That(fewest, Is.EqualTo(0), "bytes allocated by 100 frames (the fewest of five runs)");
         }
 }
 }

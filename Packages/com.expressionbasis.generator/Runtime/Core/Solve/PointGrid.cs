@@ -1,25 +1,24 @@
 using System;
-using System.Collections.Generic;
 using ExpressionBasis.Geometry;
 
 namespace ExpressionBasis.Solve
 {
     /// <summary>
-    /// A uniform grid over points for "every point within one cell of p": cells hashed into
+    /// A uniform grid over points for "is any point within one cell of p?": cells hashed into
     /// buckets, and each bucket's points stored contiguously (index and position), so a query
-    /// reads 27 short runs of memory. Written here because the contact search builds one per
-    /// shape over every vertex and tests hundreds of neighbours per vertex; a dictionary of lists
-    /// cost more than the contact test itself (issue 8's speed goal). Buckets that also carried
-    /// the box of their points' displacements, to skip regions that move alike, were tried and
-    /// measured no faster (0.83× on the ICT head onto a face). Points of another cell that
-    /// share a bucket are returned too; the caller's distance test drops them.
+    /// reads at most 27 short runs of memory (closure's check asks it for every vertex near a
+    /// shape's contacts). Written here because a dictionary of lists cost more than the test
+    /// itself; the contact search has its own grid with the pair test inside
+    /// (<see cref="ContactGrid"/>). Buckets that also carried the box of their points'
+    /// displacements, to skip regions that move alike, were tried there and measured no faster
+    /// (0.83× on the ICT head onto a face). Points of another cell that share a bucket are
+    /// tested too; the distance test drops them.
     /// </summary>
     public sealed class PointGrid
     {
         readonly double _inverseCell;
         readonly int _mask;
-        readonly int[] _start;   // bucket b's points are _index/_x/_y/_z[_start[b] .. _start[b + 1])
-        readonly int[] _index;
+        readonly int[] _start;   // bucket b's points are _x/_y/_z[_start[b] .. _start[b + 1])
         readonly double[] _x, _y, _z;
 
         /// <summary>The points p[i] with include[i] (null: all), in cells of size <paramref name="cell"/>.</summary>
@@ -43,13 +42,11 @@ namespace ExpressionBasis.Solve
             for (int b = 0; b < buckets; b++) _start[b + 1] += _start[b];
             var fill = new int[buckets];
             Array.Copy(_start, fill, buckets);
-            _index = new int[count];
             _x = new double[count]; _y = new double[count]; _z = new double[count];
             for (int i = 0; i < points.Length; i++)
             {
                 if (include != null && !include[i]) continue;
                 int k = fill[bucketOf[i]]++;
-                _index[k] = i;
                 _x[k] = points[i].X; _y[k] = points[i].Y; _z[k] = points[i].Z;
             }
         }
@@ -63,7 +60,8 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>Whether any point lies within <paramref name="radius"/> (at most the cell size)
-        /// of p: <see cref="Within"/>'s test, stopping at the first.</summary>
+        /// of p: the cells the ball around p overlaps (up to three per axis, two where the radius is
+        /// at most half a cell), stopping at the first point found.</summary>
         public bool AnyWithin(Vec3 p, double radius)
         {
             double r2 = radius * radius;
@@ -82,28 +80,6 @@ namespace ExpressionBasis.Solve
                 }
             }
             return false;
-        }
-
-        /// <summary>Adds to <paramref name="found"/> every point within <paramref name="radius"/>
-        /// (at most the cell size) of p: the cells the ball around p overlaps (up to three per axis,
-        /// two where the radius is at most half a cell).</summary>
-        public void Within(Vec3 p, double radius, List<int> found)
-        {
-            double r2 = radius * radius;
-            long x0 = (long)Math.Floor((p.X - radius) * _inverseCell), x1 = (long)Math.Floor((p.X + radius) * _inverseCell);
-            long y0 = (long)Math.Floor((p.Y - radius) * _inverseCell), y1 = (long)Math.Floor((p.Y + radius) * _inverseCell);
-            long z0 = (long)Math.Floor((p.Z - radius) * _inverseCell), z1 = (long)Math.Floor((p.Z + radius) * _inverseCell);
-            for (long i = x0; i <= x1; i++)
-            for (long j = y0; j <= y1; j++)
-            for (long k = z0; k <= z1; k++)
-            {
-                int b = Bucket(i, j, k);
-                for (int q = _start[b], end = _start[b + 1]; q < end; q++)
-                {
-                    double dx = _x[q] - p.X, dy = _y[q] - p.Y, dz = _z[q] - p.Z;
-                    if (dx * dx + dy * dy + dz * dz <= r2) found.Add(_index[q]);
-                }
-            }
         }
     }
 }
