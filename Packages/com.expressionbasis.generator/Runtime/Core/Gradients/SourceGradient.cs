@@ -74,10 +74,24 @@ namespace ExpressionBasis.Gradients
         /// the face's third of its triangles only.</param>
         public void AlignedGradients(Vec3[] shape, Mat3 rotation, Mat3[] into, bool[] needed = null)
         {
-            var triangles = Triangles;
-            var inverse = InverseNeutralFrame;
-            int m = inverse.Length;
+            int m = InverseNeutralFrame.Length;
             if (into.Length < m) throw new System.ArgumentException($"room for {into.Length} gradients, {m} needed", nameof(into));
+            for (int j = 0; j < m; j++)
+            {
+                if (needed != null && !needed[j]) continue;
+                into[j] = AlignedGradient(j, shape, in rotation);
+            }
+        }
+
+        /// <summary>
+        /// One triangle's R S_j Rᵀ, as <see cref="AlignedGradients"/> gives it (that loop calls this):
+        /// for a caller that uses each gradient once, right away (the right-hand sides of a transfer
+        /// onto the same topology), so that no array of them passes through memory.
+        /// </summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        public Mat3 AlignedGradient(int j, Vec3[] shape, in Mat3 rotation)
+        {
+            var triangles = Triangles;
             // Frame(v1, v2, v3) * V⁻¹, then R (…) and (…) Rᵀ, written out on locals in Mat3's and
             // Vec3's own order of operations (each sum left to right), so the same bits as the
             // operators give, without 72-byte matrices passing through memory three times a
@@ -85,37 +99,33 @@ namespace ExpressionBasis.Gradients
             double r00 = rotation.M00, r01 = rotation.M01, r02 = rotation.M02;
             double r10 = rotation.M10, r11 = rotation.M11, r12 = rotation.M12;
             double r20 = rotation.M20, r21 = rotation.M21, r22 = rotation.M22;
-            for (int j = 0; j < m; j++)
+            int t = 3 * j;
+            Vec3 v1 = shape[triangles[t]], v2 = shape[triangles[t + 1]], v3 = shape[triangles[t + 2]];
+            // SourceGradient.Frame: columns a = v2 − v1, b = v3 − v1, c = (a × b) / sqrt|a × b|.
+            double ax = v2.X - v1.X, ay = v2.Y - v1.Y, az = v2.Z - v1.Z;
+            double bx = v3.X - v1.X, by = v3.Y - v1.Y, bz = v3.Z - v1.Z;
+            double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+            double length = System.Math.Sqrt(nx * nx + ny * ny + nz * nz);
+            double cx = 0, cy = 0, cz = 0;
+            if (length > 0)
             {
-                if (needed != null && !needed[j]) continue;
-                int t = 3 * j;
-                Vec3 v1 = shape[triangles[t]], v2 = shape[triangles[t + 1]], v3 = shape[triangles[t + 2]];
-                // SourceGradient.Frame: columns a = v2 − v1, b = v3 − v1, c = (a × b) / sqrt|a × b|.
-                double ax = v2.X - v1.X, ay = v2.Y - v1.Y, az = v2.Z - v1.Z;
-                double bx = v3.X - v1.X, by = v3.Y - v1.Y, bz = v3.Z - v1.Z;
-                double nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
-                double length = System.Math.Sqrt(nx * nx + ny * ny + nz * nz);
-                double cx = 0, cy = 0, cz = 0;
-                if (length > 0)
-                {
-                    double root = System.Math.Sqrt(length);
-                    cx = nx / root; cy = ny / root; cz = nz / root;
-                }
-                var v = inverse[j];
-                // S = Frame V⁻¹
-                double s00 = ax * v.M00 + bx * v.M10 + cx * v.M20, s01 = ax * v.M01 + bx * v.M11 + cx * v.M21, s02 = ax * v.M02 + bx * v.M12 + cx * v.M22;
-                double s10 = ay * v.M00 + by * v.M10 + cy * v.M20, s11 = ay * v.M01 + by * v.M11 + cy * v.M21, s12 = ay * v.M02 + by * v.M12 + cy * v.M22;
-                double s20 = az * v.M00 + bz * v.M10 + cz * v.M20, s21 = az * v.M01 + bz * v.M11 + cz * v.M21, s22 = az * v.M02 + bz * v.M12 + cz * v.M22;
-                // Q = R S
-                double q00 = r00 * s00 + r01 * s10 + r02 * s20, q01 = r00 * s01 + r01 * s11 + r02 * s21, q02 = r00 * s02 + r01 * s12 + r02 * s22;
-                double q10 = r10 * s00 + r11 * s10 + r12 * s20, q11 = r10 * s01 + r11 * s11 + r12 * s21, q12 = r10 * s02 + r11 * s12 + r12 * s22;
-                double q20 = r20 * s00 + r21 * s10 + r22 * s20, q21 = r20 * s01 + r21 * s11 + r22 * s21, q22 = r20 * s02 + r21 * s12 + r22 * s22;
-                // Q Rᵀ
-                into[j] = new Mat3(
-                    q00 * r00 + q01 * r01 + q02 * r02, q00 * r10 + q01 * r11 + q02 * r12, q00 * r20 + q01 * r21 + q02 * r22,
-                    q10 * r00 + q11 * r01 + q12 * r02, q10 * r10 + q11 * r11 + q12 * r12, q10 * r20 + q11 * r21 + q12 * r22,
-                    q20 * r00 + q21 * r01 + q22 * r02, q20 * r10 + q21 * r11 + q22 * r12, q20 * r20 + q21 * r21 + q22 * r22);
+                double root = System.Math.Sqrt(length);
+                cx = nx / root; cy = ny / root; cz = nz / root;
             }
+            ref readonly var v = ref InverseNeutralFrame[j];
+            // S = Frame V⁻¹
+            double s00 = ax * v.M00 + bx * v.M10 + cx * v.M20, s01 = ax * v.M01 + bx * v.M11 + cx * v.M21, s02 = ax * v.M02 + bx * v.M12 + cx * v.M22;
+            double s10 = ay * v.M00 + by * v.M10 + cy * v.M20, s11 = ay * v.M01 + by * v.M11 + cy * v.M21, s12 = ay * v.M02 + by * v.M12 + cy * v.M22;
+            double s20 = az * v.M00 + bz * v.M10 + cz * v.M20, s21 = az * v.M01 + bz * v.M11 + cz * v.M21, s22 = az * v.M02 + bz * v.M12 + cz * v.M22;
+            // Q = R S
+            double q00 = r00 * s00 + r01 * s10 + r02 * s20, q01 = r00 * s01 + r01 * s11 + r02 * s21, q02 = r00 * s02 + r01 * s12 + r02 * s22;
+            double q10 = r10 * s00 + r11 * s10 + r12 * s20, q11 = r10 * s01 + r11 * s11 + r12 * s21, q12 = r10 * s02 + r11 * s12 + r12 * s22;
+            double q20 = r20 * s00 + r21 * s10 + r22 * s20, q21 = r20 * s01 + r21 * s11 + r22 * s21, q22 = r20 * s02 + r21 * s12 + r22 * s22;
+            // Q Rᵀ
+            return new Mat3(
+                q00 * r00 + q01 * r01 + q02 * r02, q00 * r10 + q01 * r11 + q02 * r12, q00 * r20 + q01 * r21 + q02 * r22,
+                q10 * r00 + q11 * r01 + q12 * r02, q10 * r10 + q11 * r11 + q12 * r12, q10 * r20 + q11 * r21 + q12 * r22,
+                q20 * r00 + q21 * r01 + q22 * r02, q20 * r10 + q21 * r11 + q22 * r12, q20 * r20 + q21 * r21 + q22 * r22);
         }
 
         /// <summary>What <see cref="AlignedGradients"/> computes, with the operators: its reference

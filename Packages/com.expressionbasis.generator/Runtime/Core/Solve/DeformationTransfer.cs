@@ -154,19 +154,24 @@ namespace ExpressionBasis.Solve
             }
             Parallel.For(0, shapeCount, parallel, e =>
             {
-                var gradients = gradientBuffers.Rent();
+                var gradients = sameTopology ? null : gradientBuffers.Rent(); // same topology: each made as it is used
                 var shape = shapes[e];
                 var x = FixedPositions(target, source, shape, fixedVertices, localDeformation, vertices, align);
                 fixedPositions[e] = x;
                 var rx = new double[normal.FreeCount];
                 var ry = new double[normal.FreeCount];
                 var rz = new double[normal.FreeCount];
-                frames.AlignedGradients(shape, align.Rotation, gradients, neededSource);
-                normal.AccumulateRightHandSide(op, map, weight, gradients, x, rx, ry, rz);
+                if (sameTopology)
+                    normal.AccumulateRightHandSide(op, map, weight, frames, shape, align.Rotation, x, rx, ry, rz);
+                else
+                {
+                    frames.AlignedGradients(shape, align.Rotation, gradients, neededSource);
+                    normal.AccumulateRightHandSide(op, map, weight, gradients, x, rx, ry, rz);
+                }
                 columns[3 * e] = rx;
                 columns[3 * e + 1] = ry;
                 columns[3 * e + 2] = rz;
-                gradientBuffers.Return(gradients);
+                if (gradients != null) gradientBuffers.Return(gradients);
                 progress?.Invoke("source gradients", Interlocked.Increment(ref done) / (double)shapeCount);
             });
             Phase("source gradients");

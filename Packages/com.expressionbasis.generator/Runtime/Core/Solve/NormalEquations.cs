@@ -84,6 +84,28 @@ namespace ExpressionBasis.Solve
                 if (_identity[t] > 0) AddTriangle(op, t, _identity[t], in Identity, x, rx, ry, rz);
         }
 
+        /// <summary>
+        /// As above with each pair's source gradient made as it is used (<see
+        /// cref="SourceFrames.AlignedGradient"/>, R S Rᵀ with <paramref name="rotation"/>), for a
+        /// map that uses each source triangle once (the same topology): the same sums, and no array
+        /// of 52,000 gradients written and read back for each shape of the ICT head.
+        /// </summary>
+        public void AccumulateRightHandSide(TargetGradientOperator op, TriangleMap map, double[] weight,
+                                            SourceFrames frames, Vec3[] shape, Mat3 rotation, Vec3[] x,
+                                            double[] rx, double[] ry, double[] rz)
+        {
+            for (int p = 0; p < map.Count; p++)
+            {
+                double w = weight[p];
+                if (!(w > 0)) continue;
+                var gradient = frames.AlignedGradient(map.Source[p], shape, in rotation);
+                AddTriangle(op, map.Target[p], w, in gradient, x, rx, ry, rz);
+            }
+            if (_identity == null) return;
+            for (int t = 0; t < _identity.Length; t++)
+                if (_identity[t] > 0) AddTriangle(op, t, _identity[t], in Identity, x, rx, ry, rz);
+        }
+
         static readonly Mat3 Identity = Mat3.Identity;
 
         // The gradient by reference: a per-pair copy of 72 bytes and a delegate call per pair cost
