@@ -44,6 +44,10 @@ namespace ExpressionBasis.Correspondence
             public Vec3 Min, Max;
             public int Start, Count; // leaf range in _order
             public int Left, Right;  // children, −1 for a leaf
+            // The cone of the node's triangle normals (ConeTest): a query with a normal q skips the
+            // node when dot(ConeAxis, q̂) < ConeLimit, every triangle in it facing away from q.
+            public Vec3 ConeAxis;
+            public double ConeLimit;
         }
 
         public TriangleTree(Vec3[] positions, int[] triangles, bool[] use = null)
@@ -68,7 +72,7 @@ namespace ExpressionBasis.Correspondence
             // The shape of the tree depends on the count alone (median splits), so every node's
             // place is known before it is built, and the halves can be built side by side.
             _nodes = new Node[_order.Length > 0 ? NodeCount(_order.Length) : 0];
-            if (_order.Length > 0) _depth = Build(0, _order.Length, 0, 1, centroid, new double[_order.Length]);
+            if (_order.Length > 0) _depth = Build(0, _order.Length, 0, 1, centroid, new double[_order.Length], new Vec3[_nodes.Length]);
             _corner = new Vec3[3 * _order.Length];
             _placeNormal = new Vec3[_order.Length];
             for (int i = 0; i < _order.Length; i++)
@@ -86,7 +90,7 @@ namespace ExpressionBasis.Correspondence
         /// <summary>Builds the node over _order[start, start + count) at <paramref name="index"/>, its
         /// subtree after it; returns the depth of its subtree counted from <paramref name="level"/>
         /// (the node's own level). <paramref name="key"/> is scratch, by place in _order.</summary>
-        int Build(int start, int count, int index, int level, Vec3[] centroid, double[] key)
+        int Build(int start, int count, int index, int level, Vec3[] centroid, double[] key, Vec3[] normalSums)
         {
             var node = new Node { Start = start, Count = count, Left = -1, Right = -1 };
             Vec3 lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue), hi = -lo;
@@ -105,7 +109,13 @@ namespace ExpressionBasis.Correspondence
             }
             node.Min = lo;
             node.Max = hi;
-            if (count <= LeafSize) { _nodes[index] = node; return level; }
+            if (count <= LeafSize)
+            {
+                normalSums[index] = NormalSum(start, count);
+                (node.ConeAxis, node.ConeLimit) = ConeTest(start, count, normalSums[index]);
+                _nodes[index] = node;
+                return level;
+            }
             // Split at the median of the widest axis of the centroids (sorted by key: a
             // comparison delegate per step cost most of the build).
             var extent = chi - clo;
@@ -118,14 +128,62 @@ namespace ExpressionBasis.Correspondence
             _nodes[index] = node;
             int left = 0, right = 0;
             if (count >= ParallelBuild)
-                Parallel.Invoke(() => left = Build(start, half, node.Left, level + 1, centroid, key),
-                                () => right = Build(start + half, count - half, node.Right, level + 1, centroid, key));
+                Parallel.Invoke(() => left = Build(start, half, node.Left, level + 1, centroid, key, normalSums),
+                                () => right = Build(start + half, count - half, node.Right, level + 1, centroid, key, normalSums));
             else
             {
-                left = Build(start, half, node.Left, level + 1, centroid, key);
-                right = Build(start + half, count - half, node.Right, level + 1, centroid, key);
+                left = Build(start, half, node.Left, level + 1, centroid, key, normalSums);
+                right = Build(start + half, count - half, node.Right, level + 1, centroid, key, normalSums);
             }
+            // The sum from the children's (no pass for it); the cone's angle over the node's own triangles.
+            normalSums[index] = normalSums[node.Left] + normalSums[node.Right];
+            (_nodes[index].ConeAxis, _nodes[index].ConeLimit) = ConeTest(start, count, normalSums[index]);
             return Math.Max(left, right);
+        }
+
+        /// <summary>
+        /// The cone that holds the unit normals of the node's triangles, _order[start, start + count),
+        /// around the direction of their sum <paramref name="sum"/>, as the node's test: (axis, limit),
+        /// the node skipped by a query with normal q when dot(axis, q̂) &lt; limit. Why: near lips,
+        /// eyelids and the inside of the mouth most nearby triangles face away from a query's normal
+        /// (the marker suggestion's ICP tested about 25 triangles per query and rejected about 280 by
+        /// their normal); a node whose cone (half-angle α, cos α the least dot of a normal with the
+        /// axis) lies wholly beyond 90° of q holds no triangle the filter accepts — every normal m in
+        /// it makes an angle over 90° with q when angle(axis, q) &gt; 90° + α, that is
+        /// dot(axis, q̂) &lt; −sin α — so the query skips it and finds the same closest point with
+        /// fewer nodes opened. Degenerate triangles (zero normal) are rejected by any filter, so they
+        /// widen no cone, and a node of only those is skipped by every filtered query. The margin
+        /// covers rounding and only makes the test skip less.
+        /// </summary>
+        (Vec3 axis, double limit) ConeTest(int start, int count, Vec3 sum)
+        {
+            var axis = sum.Normalized();
+            bool any = false;
+            double least = 1;
+            for (int i = start; i < start + count; i++)
+            {
+                var n = _normal[_order[i]];
+                if (!(n.LengthSquared > 0) || !n.IsFinite) continue;
+                any = true;
+                least = Math.Min(least, Vec3.Dot(axis, n));
+            }
+            if (!any) return (Vec3.Zero, double.PositiveInfinity);
+            if (!(least > ConeMargin) || !axis.IsFinite || !(axis.LengthSquared > 0)) return (Vec3.Zero, double.NegativeInfinity); // 90° or more: never skipped
+            return (axis, -Math.Sqrt(Math.Max(0, 1 - least * least)) - ConeMargin);
+        }
+
+        const double ConeMargin = 1e-6;
+
+        /// <summary>The sum of the unit normals of _order[start, start + count) (zero ones, degenerate triangles, add nothing).</summary>
+        Vec3 NormalSum(int start, int count)
+        {
+            var sum = Vec3.Zero;
+            for (int i = start; i < start + count; i++)
+            {
+                var n = _normal[_order[i]];
+                if (n.IsFinite) sum += n;
+            }
+            return sum;
         }
 
         /// <summary>
@@ -143,6 +201,9 @@ namespace ExpressionBasis.Correspondence
             var best = new SurfacePoint { Triangle = -1, Distance = maxDistance };
             if (_nodes.Length == 0) return best;
             bool filter = normal.LengthSquared > 0;
+            var unit = filter ? normal.Normalized() : Vec3.Zero;
+            // A normal too small or too large to normalise still filters triangles, but not nodes.
+            bool cone = filter && unit.LengthSquared > 0 && unit.IsFinite;
             double best2 = maxDistance * maxDistance;
             // Depth-first with an explicit stack of (node, its box's squared distance): at most
             // one pending sibling per level, so depth + 1 places suffice.
@@ -150,7 +211,7 @@ namespace ExpressionBasis.Correspondence
             Span<double> stackDistance = stackalloc double[_depth + 1];
             int top = 0;
             double rootDistance = BoxDistanceSquared(query, _nodes[0].Min, _nodes[0].Max);
-            if (rootDistance < best2) { stack[0] = 0; stackDistance[0] = rootDistance; top = 1; }
+            if (rootDistance < best2 && !(cone && FacesAway(in _nodes[0], unit))) { stack[0] = 0; stackDistance[0] = rootDistance; top = 1; }
             var nodes = _nodes;
             while (top > 0)
             {
@@ -181,11 +242,19 @@ namespace ExpressionBasis.Correspondence
                 double dl = BoxDistanceSquared(query, l.Min, l.Max), dr = BoxDistanceSquared(query, r.Min, r.Max);
                 int near = node.Left, far = node.Right;
                 if (!(dl < dr)) { near = node.Right; far = node.Left; (dl, dr) = (dr, dl); }
+                if (cone)
+                {
+                    // A child whose triangles all face away from the normal holds nothing to find.
+                    if (FacesAway(in nodes[far], unit)) dr = double.PositiveInfinity;
+                    if (FacesAway(in nodes[near], unit)) dl = double.PositiveInfinity;
+                }
                 if (dr < best2) { stack[top] = far; stackDistance[top] = dr; top++; }
                 if (dl < best2) { stack[top] = near; stackDistance[top] = dl; top++; }
             }
             return best;
         }
+
+        static bool FacesAway(in Node node, Vec3 unitNormal) => Vec3.Dot(node.ConeAxis, unitNormal) < node.ConeLimit;
 
         static double BoxDistanceSquared(Vec3 p, Vec3 lo, Vec3 hi)
         {

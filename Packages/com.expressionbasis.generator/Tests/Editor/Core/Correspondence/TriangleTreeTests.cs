@@ -1,0 +1,80 @@
+using System;
+using System.Linq;
+using ExpressionBasis.Correspondence;
+using ExpressionBasis.Geometry;
+using NUnit.Framework;
+
+namespace ExpressionBasis.Tests.Correspondence
+{
+    /// <summary>
+    /// The tree's closest points against a search of every triangle, with and without the normal
+    /// filter (whose normal cones let a query skip whole nodes of triangles facing away), a
+    /// distance bound and a piece filter, on the procedural head (lips, eyelids, eyes: surfaces
+    /// facing every way, close together) plus a few degenerate triangles.
+    /// </summary>
+    public class TriangleTreeTests
+    {
+        [Test]
+        public void ClosestPointsAreThoseOfASearchOfEveryTriangle()
+        {
+            var head = Procedural.SourceNeutral();
+            var p = head.Positions.ToList();
+            var tri = head.Triangles.ToList();
+            // Degenerate triangles (zero normal): a filtered query never accepts them.
+            for (int k = 0; k < 5; k++)
+            {
+                int v = (k * 97) % head.VertexCount;
+                tri.AddRange(new[] { v, v, (v + 1) % head.VertexCount });
+            }
+            var positions = p.ToArray();
+            var triangles = tri.ToArray();
+            int m = triangles.Length / 3;
+            var tree = new TriangleTree(positions, triangles);
+            var vertexPiece = MeshAdjacency.Pieces(positions.Length, triangles, null, out int pieces);
+            var trianglePiece = Enumerable.Range(0, m).Select(t => vertexPiece[triangles[3 * t]]).ToArray();
+            Assume.That(pieces, Is.GreaterThan(1), "the head has several pieces");
+            var allowed = Enumerable.Range(0, pieces).Select(i => i % 2 == 0).ToArray();
+
+            double diagonal = Bounds.Diagonal(positions);
+            var lo = positions.Aggregate(Vec3.Min);
+            var random = new Random(9);
+            int filtered = 0, mismatches = 0;
+            for (int q = 0; q < 4000; q++)
+            {
+                // Half the queries near the surface (a vertex moved a little), half anywhere in the box.
+                var query = q % 2 == 0
+                    ? positions[random.Next(positions.Length)] + 0.02 * diagonal * RandomDirection(random)
+                    : lo + diagonal * new Vec3(random.NextDouble(), random.NextDouble(), random.NextDouble()) * 0.6;
+                var normal = q % 5 == 0 ? Vec3.Zero : RandomDirection(random) * (q % 7 == 0 ? 1e-3 : 1);
+                double maxDistance = q % 3 == 0 ? 0.05 * diagonal : double.PositiveInfinity;
+                bool byPiece = q % 4 == 0;
+                var hit = tree.Closest(query, normal, maxDistance, byPiece ? trianglePiece : null, byPiece ? allowed : null);
+
+                double best = maxDistance;
+                int bestTriangle = -1;
+                for (int t = 0; t < m; t++)
+                {
+                    if (normal.LengthSquared > 0 && !(Vec3.Dot(tree.Normal(t), normal) > 0)) continue;
+                    if (byPiece && !allowed[trianglePiece[t]]) continue;
+                    var c = ClosestPointOnTriangle.Find(query, positions[triangles[3 * t]], positions[triangles[3 * t + 1]], positions[triangles[3 * t + 2]], out _, out _, out _);
+                    double d = (c - query).Length;
+                    if (d < best) { best = d; bestTriangle = t; }
+                }
+                if (normal.LengthSquared > 0) filtered++;
+                bool same = hit.Found == (bestTriangle >= 0) && (!hit.Found || Math.Abs(hit.Distance - best) <= 1e-12 * diagonal);
+                if (!same) mismatches++;
+            }
+            TestContext.WriteLine($"4000 queries ({filtered} with a normal), {mismatches} differ from the search of every triangle");
+            Assert.That(mismatches, Is.Zero);
+        }
+
+        static Vec3 RandomDirection(Random random)
+        {
+            while (true)
+            {
+                var v = new Vec3(2 * random.NextDouble() - 1, 2 * random.NextDouble() - 1, 2 * random.NextDouble() - 1);
+                if (v.LengthSquared > 1e-6 && v.LengthSquared <= 1) return v.Normalized();
+            }
+        }
+    }
+}
