@@ -54,8 +54,12 @@ namespace ExpressionBasis.Landmarks
         /// <summary>The fit's schedule: closest-point weights rising slowly, most of them twice, so that
         /// the template settles at each stiffness before the next (with one round per weight, as the
         /// marker-held solve has, the identity mix's suggested markers gave a 3.5× worse transfer
-        /// than the true landmarks; with these, 2.7×).</summary>
-        public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 3, 10, 10, 100, 1000 };
+        /// than the true landmarks; with these, 2.7×). It ends at 10: the rounds after it (10 again,
+        /// 100, 1000) cost a numeric factorisation each and changed none of the measured figures (the
+        /// tests' identity mix: worst marker 0.38% and 0.66% of the diagonal, transfer 1.27× and 1.68×
+        /// the true landmarks' error, no clicks and five; the bench's median and worst marker);
+        /// dropping the second 1 and 3 did (1.28×), dropping 0.1 too (1.44×).</summary>
+        public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 3, 10 };
         public const double RestWeight = 1e-3;
         /// <summary>The short fits' schedule; each one's similarity to the template (over the
         /// template it fitted) poses the next, and the last the full fit. A pose found by ICP with
@@ -63,8 +67,10 @@ namespace ExpressionBasis.Landmarks
         /// template (2.2% too large on the ICT identity mix), and a fit keeps its pose's size along
         /// the surface (there the jaw line and brows about a target edge outwards), but moves
         /// part of the way towards the target's own: 1.6% after one short fit, 1.2% after two
-        /// (the jaw line then lands on the true vertices).</summary>
-        public static readonly double[] RePoseWeights = { 0.1, 1, 10 };
+        /// (the jaw line then lands on the true vertices). Two rounds each, not three (0.1, 1, 10): the
+        /// same figures as above, two factorisations fewer (10 alone moved the bench's worst marker
+        /// from 0.96% to 1.04% of the diagonal).</summary>
+        public static readonly double[] RePoseWeights = { 0.1, 10 };
         public const int RePosePasses = 2;
 
         /// <summary>The fit's options: the correspondence solve's, markers not held.</summary>
