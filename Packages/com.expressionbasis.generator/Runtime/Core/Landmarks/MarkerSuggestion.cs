@@ -54,12 +54,13 @@ namespace ExpressionBasis.Landmarks
         /// <summary>The fit's schedule: closest-point weights rising slowly, most of them twice, so that
         /// the template settles at each stiffness before the next (with one round per weight, as the
         /// marker-held solve has, the identity mix's suggested markers gave a 3.5× worse transfer
-        /// than the true landmarks; with these, 2.7×). It ends at 10: the rounds after it (10 again,
-        /// 100, 1000) cost a numeric factorisation each and changed none of the measured figures (the
-        /// tests' identity mix: worst marker 0.38% and 0.66% of the diagonal, transfer 1.27× and 1.68×
-        /// the true landmarks' error, no clicks and five; the bench's median and worst marker);
-        /// dropping the second 1 and 3 did (1.28×), dropping 0.1 too (1.44×).</summary>
-        public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 3, 10 };
+        /// than the true landmarks; with these, 2.7×). It ends at 10, with 3 once: the rounds dropped
+        /// (3 again, 10 again, 100, 1000) cost a numeric factorisation each and changed none of the
+        /// measured figures (the tests' identity mix: worst marker 0.38% and 0.66% of the diagonal,
+        /// transfer 1.27× and 1.68× the true landmarks' error, no clicks and five; the bench's median
+        /// and worst marker); dropping the second 1 too, or ending at 3, did (1.28×), dropping
+        /// 0.1 (1.44×).</summary>
+        public static readonly double[] ClosestPointWeights = { 0.1, 0.3, 1, 1, 3, 10 };
         public const double RestWeight = 1e-3;
         /// <summary>The short fits' schedule; each one's similarity to the template (over the
         /// template it fitted) poses the next, and the last the full fit. A pose found by ICP with
