@@ -53,7 +53,8 @@ namespace ExpressionBasis.Landmarks
                         points.Add(posed[within[k]]);
                         normals.Add(posedNormals[within[k]]);
                     }
-                    var icp = ScaledIcp.Run(points, normals, Bounds.Diagonal(points), target, transform, Rounds);
+                    // Only the transform is kept (no residual after the last refit), and the landmarks already run side by side.
+                    var icp = ScaledIcp.Run(points, normals, Bounds.Diagonal(points), target, transform, Rounds, finalResidual: false, parallel: false);
                     if (!(icp.Residual < double.PositiveInfinity) || !(icp.Transform.Scale > 0) || !icp.Transform.Translation.IsFinite) return;
                     transform = icp.Transform;
                 }

@@ -25,8 +25,14 @@ namespace ExpressionBasis.Landmarks
             public int Rounds { get; set; }
         }
 
+        /// <summary>ICP from <paramref name="start"/> for at most <paramref name="rounds"/> refits. The residual is
+        /// that of the final transform (one more pass of queries after the last refit) unless
+        /// <paramref name="finalResidual"/> is false: then it is the last pass's, before the last refit,
+        /// for a caller that keeps only the transform (the pass is 1 in rounds + 1 of the queries).
+        /// <paramref name="parallel"/> false runs the queries on the calling thread, for a caller that
+        /// already runs several registrations side by side.</summary>
         public static Result Run(IReadOnlyList<Vec3> samples, IReadOnlyList<Vec3> normals, double sampleDiagonal, TriangleTree target,
-                                 SimilarityTransform start, int rounds)
+                                 SimilarityTransform start, int rounds, bool finalResidual = true, bool parallel = true)
         {
             var transform = start;
             int n = samples.Count;
@@ -38,14 +44,16 @@ namespace ExpressionBasis.Landmarks
             for (int round = 0; round <= rounds; round++)
             {
                 var current = transform;
-                // The queries in parallel (each writes only its own sample); the pose search runs several of these at once too.
-                System.Threading.Tasks.Parallel.For(0, n, Parallel, i =>
+                void Query(int i)
                 {
                     var hit = target.Closest(current.Apply(samples[i]), current.Rotation * normals[i]);
                     found[i] = hit.Found;
                     closest[i] = hit.Point;
                     distance[i] = hit.Found ? hit.Distance : double.PositiveInfinity;
-                });
+                }
+                // The queries in parallel (each writes only its own sample); the pose search runs several of these at once too.
+                if (parallel) System.Threading.Tasks.Parallel.For(0, n, Parallel, Query);
+                else for (int i = 0; i < n; i++) Query(i);
                 double median = Median(distance);
                 residual = median / (transform.Scale * sampleDiagonal);
                 if (round == rounds || !(median < double.PositiveInfinity)) break;
@@ -61,6 +69,7 @@ namespace ExpressionBasis.Landmarks
                 for (int i = 0; i < n; i += Math.Max(1, n / 64)) moved = Math.Max(moved, (next.Apply(samples[i]) - transform.Apply(samples[i])).Length);
                 transform = next;
                 done = round + 1;
+                if (!finalResidual && done == rounds) break; // the last refit: no pass of queries after it
                 if (moved < 1e-5 * transform.Scale * sampleDiagonal) break;
             }
             return new Result { Transform = transform, Residual = residual, Rounds = done };
