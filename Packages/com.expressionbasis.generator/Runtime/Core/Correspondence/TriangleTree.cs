@@ -106,6 +106,10 @@ namespace ExpressionBasis.Correspondence
             _corner = new Vec3[3 * _order.Length];
             _placeNormal = new Vec3[_order.Length];
             _nodes = (Node[])built._nodes.Clone();
+            // The cones of the built tree's normals no longer hold: none is kept (a query with a
+            // normal opens more nodes here, and finds the same point). Closure's check, the one
+            // user, asks without a normal.
+            for (int k = 0; k < _nodes.Length; k++) { _nodes[k].ConeAxis = Vec3.Zero; _nodes[k].ConeLimit = double.NegativeInfinity; }
             if (_nodes.Length > 0) Refit(0, low - new Vec3(moved, moved, moved), high + new Vec3(moved, moved, moved));
         }
 
