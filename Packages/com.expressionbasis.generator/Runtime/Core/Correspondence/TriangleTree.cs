@@ -94,18 +94,26 @@ namespace ExpressionBasis.Correspondence
         /// the same closest points as in a tree built anew, save which of two triangles at exactly
         /// the same distance is returned.
         /// </summary>
-        public TriangleTree Refit(Vec3[] positions, Vec3 low, Vec3 high, double moved) => new TriangleTree(this, positions, low, high, moved);
+        /// <param name="recycle">A tree refitted from this one before and no longer used, or null:
+        /// its arrays are taken over (it must not be queried again), so that refitting once per
+        /// shape allocates nothing (a whole head's skin is megabytes of corners).</param>
+        public TriangleTree Refit(Vec3[] positions, Vec3 low, Vec3 high, double moved, TriangleTree recycle = null) =>
+            new TriangleTree(this, positions, low, high, moved, recycle != null && recycle._order == _order ? recycle : null);
 
-        TriangleTree(TriangleTree built, Vec3[] positions, Vec3 low, Vec3 high, double moved)
+        TriangleTree(TriangleTree built, Vec3[] positions, Vec3 low, Vec3 high, double moved, TriangleTree recycle)
         {
+            if (positions.Length < built._p.Length) throw new ArgumentException("fewer positions than the tree's mesh has vertices", nameof(positions));
             _p = positions;
             _tri = built._tri;
             _order = built._order;
             _depth = built._depth;
-            _normal = new Vec3[_tri.Length / 3];
-            _corner = new Vec3[3 * _order.Length];
-            _placeNormal = new Vec3[_order.Length];
-            _nodes = (Node[])built._nodes.Clone();
+            // A recycled tree's arrays hold another shape's values; a leaf left out keeps them, but
+            // its box is empty and no query reads it.
+            _normal = recycle?._normal ?? new Vec3[_tri.Length / 3];
+            _corner = recycle?._corner ?? new Vec3[3 * _order.Length];
+            _placeNormal = recycle?._placeNormal ?? new Vec3[_order.Length];
+            _nodes = recycle?._nodes ?? new Node[built._nodes.Length];
+            Array.Copy(built._nodes, _nodes, _nodes.Length);
             // The cones of the built tree's normals no longer hold: none is kept (a query with a
             // normal opens more nodes here, and finds the same point). Closure's check, the one
             // user, asks without a normal.

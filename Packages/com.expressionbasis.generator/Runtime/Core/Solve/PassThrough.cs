@@ -98,6 +98,7 @@ namespace ExpressionBasis.Solve
                 bool through = strict ? behind > 0.02 * moved && behind >= 0.5 * d.Length : behind > -0.02 * moved;
                 if (through) (flags ??= new bool[_neutral.Length])[v] = true;
             }
+            after?.Release();
             return flags;
         }
 
@@ -138,6 +139,7 @@ namespace ExpressionBasis.Solve
                     var to = Out(0.5 * (shape[a] + shape[b]), moved, _piece[a]);
                     if (to != null) moves[a] = moves[b] = to.Value;
                 }
+            trees.Release();
             foreach (var kv in moves) shape[kv.Key] = kv.Value; // after every query: the trees read shape
             return moves.Count;
         }
@@ -192,6 +194,7 @@ namespace ExpressionBasis.Solve
         readonly (Vec3 low, Vec3 high) _region; // ... for queries there
         readonly double[] _moved;     // ... and each piece's largest move from the neutral
         int[][] _vertices;            // the neutral's: each piece's vertices
+        Stack<TriangleTree>[] _spare; // the neutral's: refitted trees given back, per piece, to refit into again
 
         /// <param name="pieceTriangles">Each piece's triangles.</param>
         public PieceTrees(Vec3[] positions, int[] triangles, int[][] pieceTriangles)
@@ -239,6 +242,28 @@ namespace ExpressionBasis.Solve
                 _max[q] = hi;
                 _moved[q] = moved;
             }
+        }
+
+        /// <summary>Gives this shape's refitted trees back to the neutral's, to be refitted into for
+        /// another shape; none of them may be queried after this.</summary>
+        public void Release()
+        {
+            if (_neutral == null) return;
+            lock (_neutral._trees)
+            {
+                _neutral._spare ??= new Stack<TriangleTree>[_trees.Length];
+                for (int q = 0; q < _trees.Length; q++)
+                {
+                    if (_trees[q] == null) continue;
+                    (_neutral._spare[q] ??= new Stack<TriangleTree>()).Push(_trees[q]);
+                    _trees[q] = null;
+                }
+            }
+        }
+
+        TriangleTree TakeSpare(int q)
+        {
+            lock (_trees) return _spare?[q] != null && _spare[q].Count > 0 ? _spare[q].Pop() : null;
         }
 
         /// <summary>Each piece's vertices (those of its triangles), made once.</summary>
@@ -289,7 +314,7 @@ namespace ExpressionBasis.Solve
             if (made != null) return made;
             if (_neutral != null)
             {
-                var refitted = _neutral.Tree(q).Refit(_p, _region.low, _region.high, _moved[q]); // the neutral's lock, not this one's, while it builds
+                var refitted = _neutral.Tree(q).Refit(_p, _region.low, _region.high, _moved[q], _neutral.TakeSpare(q)); // the neutral's lock, not this one's, while it builds
                 lock (_trees) return _trees[q] ??= refitted;
             }
             lock (_trees)
