@@ -57,6 +57,21 @@ namespace ExpressionBasis.Tests.Correspondence
             }
             Assert.That(found, Is.GreaterThan(200), "enough queries land near the surface to mean something");
 
+            // Refitted again for another shape into the first refit's arrays: as a tree built on that shape.
+            var other = neutral.Select(p => p + 0.03 * diagonal * new Vec3(Math.Sin(5 * p.Y / diagonal), 0, Math.Cos(7 * p.X / diagonal))).ToArray();
+            double otherMoved = Enumerable.Range(0, neutral.Length).Max(v => (other[v] - neutral[v]).Length);
+            var recycled = fromNeutral.Refit(other, low - new Vec3(radius, radius, radius), high + new Vec3(radius, radius, radius), otherMoved, recycle: refitted);
+            var builtOther = new TriangleTree(other, mesh.Triangles);
+            for (int i = 0; i < 1000; i++)
+            {
+                var q = low + new Vec3(random.NextDouble() * (high.X - low.X), random.NextDouble() * (high.Y - low.Y), random.NextDouble() * (high.Z - low.Z));
+                var expected = builtOther.Closest(q, Vec3.Zero, radius);
+                var hit = recycled.Closest(q, Vec3.Zero, radius);
+                Assert.That(hit.Found, Is.EqualTo(expected.Found), $"query {i}, recycled: found");
+                if (hit.Found) Assert.That(hit.Distance, Is.EqualTo(expected.Distance), $"query {i}, recycled: distance");
+            }
+            refitted = fromNeutral.Refit(shape, low - new Vec3(radius, radius, radius), high + new Vec3(radius, radius, radius), moved);
+
             // With a normal: the filter reads the refitted normals.
             for (int i = 0; i < 500; i++)
             {
