@@ -119,26 +119,47 @@ runs as a child process, alone and then two copies at once (Linux: peak read fro
             return o;
         }
 
+        const int MeasuredRuns = 3;
+
         static int Measure(GenerateOptions options, bool reference, TextWriter output)
         {
             // Warm-up on the same input so that JIT compilation is not counted as work.
             new GenerateJob().Run(GenerateCommand.Request(options));
             GC.Collect();
             GC.WaitForPendingFinalizers();
-            var request = GenerateCommand.Request(options);
-            request.Transfer.AllocatedBytes = () => GC.GetTotalAllocatedBytes(true); // bytes per phase, all threads
-            var wall = Stopwatch.StartNew();
-            var job = new GenerateJob().Run(request);
-            wall.Stop();
+            // The fastest of three runs: on this 2-core machine one run's phases vary by up to 2x
+            // from run to run (the machine's other work), and the fastest is the closest to the work.
+            // Only one run's result is held at a time, so the peak memory is one job's.
+            GenerateRequest request = null;
+            GenerateResult job = null;
+            var walls = new List<double>();
+            List<KeyValuePair<string, double>> timings = null;
+            List<KeyValuePair<string, long>> phaseAllocations = null;
+            for (int run = 0; run < MeasuredRuns; run++)
+            {
+                request = null;
+                job = null;
+                GC.Collect();
+                GC.WaitForPendingFinalizers();
+                request = GenerateCommand.Request(options);
+                request.Transfer.AllocatedBytes = () => GC.GetTotalAllocatedBytes(true); // bytes per phase, all threads
+                var clock = Stopwatch.StartNew();
+                job = new GenerateJob().Run(request);
+                walls.Add(clock.Elapsed.TotalSeconds);
+                if (walls[run] > walls.Min()) continue;
+                timings = job.Timings.ToList();
+                phaseAllocations = job.Allocations.ToList();
+            }
+            double wall = walls.Min();
             var r = job.Transfer;
-            var t = job.Timings.ToDictionary(kv => kv.Key, kv => kv.Value);
+            var t = timings.ToDictionary(kv => kv.Key, kv => kv.Value);
             double Get(string k) => t.TryGetValue(k, out var v) ? v : 0;
             output.WriteLine($"mesh: {job.Target.VertexCount} vertices, {job.Target.TriangleCount} triangles, {r.ComponentCount} pieces; {job.ShapeNames.Count} expressions ({3 * job.ShapeNames.Count} right-hand sides)");
             output.WriteLine($"fixed: {r.PinnedCount} pinned, {r.AnchorCount} anchors, {r.IsolatedCount} isolated; {r.FreeVertexCount} unknowns; factor nnz {r.FactorNonZeros}");
             output.WriteLine($"cores: {Environment.ProcessorCount}");
-            var allocations = job.Allocations.ToDictionary(kv => kv.Key, kv => kv.Value);
+            var allocations = phaseAllocations.ToDictionary(kv => kv.Key, kv => kv.Value);
             output.WriteLine("phase                 seconds  allocated MB");
-            foreach (var kv in job.Timings)
+            foreach (var kv in timings)
                 output.WriteLine($"  {kv.Key,-20}{kv.Value,8:F3}" + (allocations.TryGetValue(kv.Key, out long bytes) ? $"{bytes / 1e6,14:F1}" : ""));
             // What the source gradients phase must allocate: its outputs, per shape 3 right-hand sides
             // and the fixed vertices' positions; anything beyond is the workers' buffers (one per
@@ -160,7 +181,7 @@ runs as a child process, alone and then two copies at once (Linux: peak read fro
             output.WriteLine($"load average (1, 5, 15 min): {MachineLoad.Averages(3)} on {Environment.ProcessorCount} cores");
             double linear = Get("gradient operator") + Get("factorization") + Get("source gradients") + Get("solve");
             output.WriteLine($"operator + factorization + right-hand sides + solve: {linear:F3} s");
-            output.WriteLine($"whole generate (read, solve, write): {wall.Elapsed.TotalSeconds:F3} s");
+            output.WriteLine($"whole generate (read, solve, write): {wall:F3} s, the fastest of {MeasuredRuns} runs after a warm-up (all: {string.Join(", ", walls.Select(w => w.ToString("F3", System.Globalization.CultureInfo.InvariantCulture)))} s; the phases above are the fastest run's)");
             var process = Process.GetCurrentProcess();
             output.WriteLine($"peak memory (working set): {process.PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
             if (reference)
