@@ -15,7 +15,7 @@ namespace ExpressionBasis.Cli
     /// `bench --ict-head-face`: what closure and locality cost (issue 8). The whole ICT head
     /// (56 pieces, 57 expressions) onto the ICT face of a seeded identity, re-tessellated (other
     /// topology), from the 68 landmarks; the correspondence once, then the transfer after it
-    /// with closure and locality off, each alone, and both, in the same run (best of five each).
+    /// with closure and locality off, each alone, and both, in the same run (the configurations in turn, best of nine rounds each).
     /// </summary>
     public static class HeadOntoFaceBench
     {
@@ -49,31 +49,39 @@ namespace ExpressionBasis.Cli
             // depends on what else runs; the processor time it takes much less so.
             var process = System.Diagnostics.Process.GetCurrentProcess();
             double Cpu() { process.Refresh(); return process.TotalProcessorTime.TotalSeconds; }
-            double plain = 0, plainCpu = 0;
-            foreach (var (label, closure, locality) in new[] { ("neither", false, false), ("locality", false, true), ("closure", true, false), ("both", true, true) })
-            {
-                TransferResult best = null;
-                double bestSeconds = double.MaxValue, bestCpu = double.MaxValue;
-                for (int i = 0; i < 5; i++)
+            // The four configurations take turns, round after round (the best of nine each): run one
+            // after another, a configuration's five runs met whatever else the machine was doing then,
+            // and the ratios moved by ±0.3 between otherwise equal runs.
+            var configurations = new[] { ("neither", false, false), ("locality", false, true), ("closure", true, false), ("both", true, true) };
+            var best = new TransferResult[configurations.Length];
+            var bestSeconds = Enumerable.Repeat(double.MaxValue, configurations.Length).ToArray();
+            var bestCpu = Enumerable.Repeat(double.MaxValue, configurations.Length).ToArray();
+            for (int round = 0; round < Rounds; round++)
+                for (int k = 0; k < configurations.Length; k++)
                 {
+                    var (_, closure, locality) = configurations[k];
                     double cpu = Cpu();
                     var r = Once(closure, locality);
                     cpu = Cpu() - cpu;
                     double s = Seconds(r);
-                    if (s < bestSeconds) { bestSeconds = s; best = r; }
-                    bestCpu = Math.Min(bestCpu, cpu);
+                    if (s < bestSeconds[k]) { bestSeconds[k] = s; best[k] = r; }
+                    bestCpu[k] = Math.Min(bestCpu[k], cpu);
                 }
-                if (label == "neither") { plain = bestSeconds; plainCpu = bestCpu; }
-                output.WriteLine($"{label,-9} transfer {bestSeconds:F3} s = {bestSeconds / plain:F2}x the transfer without closure and locality " +
-                                 $"(processor time {bestCpu:F3} s = {bestCpu / plainCpu:F2}x)");
-                foreach (var kv in best.Timings) output.WriteLine($"    {kv.Key,-22}{kv.Value,8:F3}");
-                if (best.Closure != null)
+            output.WriteLine($"best of {Rounds} rounds, the configurations in turn; load average (1, 5, 15 min) {MachineLoad.Averages(3)}");
+            for (int k = 0; k < configurations.Length; k++)
+            {
+                output.WriteLine($"{configurations[k].Item1,-9} transfer {bestSeconds[k]:F3} s = {bestSeconds[k] / bestSeconds[0]:F2}x the transfer without closure and locality " +
+                                 $"(processor time {bestCpu[k]:F3} s = {bestCpu[k] / bestCpu[0]:F2}x)");
+                foreach (var kv in best[k].Timings) output.WriteLine($"    {kv.Key,-22}{kv.Value,8:F3}");
+                if (best[k].Closure != null)
                 {
-                    int pairs = best.Closure.Pairs.Sum(p => p.Count), constraints = best.Closure.ConstraintCounts.Sum();
-                    output.WriteLine($"    closure: {pairs} contact pairs, {constraints} constraints, {best.Closure.RowCount} rows; search {best.Closure.SearchSeconds:F3} s of work (from the start, beside the setup), plan {best.Closure.PlanSeconds:F3} s after the setup, solve {best.Closure.SolveSeconds:F3} s, check {best.Closure.CheckSeconds:F3} s");
+                    int pairs = best[k].Closure.Pairs.Sum(p => p.Count), constraints = best[k].Closure.ConstraintCounts.Sum();
+                    output.WriteLine($"    closure: {pairs} contact pairs, {constraints} constraints, {best[k].Closure.RowCount} rows; search {best[k].Closure.SearchSeconds:F3} s of work (from the start, beside the setup), plan {best[k].Closure.PlanSeconds:F3} s after the setup, solve {best[k].Closure.SolveSeconds:F3} s, check {best[k].Closure.CheckSeconds:F3} s");
                 }
             }
             return 0;
         }
+
+        const int Rounds = 9;
     }
 }
