@@ -67,6 +67,7 @@ namespace ExpressionBasis.Solve
             if (n == 0 || !(diagonal > 0)) return result;
             double apart = _options.MinNeutralGap * diagonal;
             double touch = _options.ContactTolerance * diagonal;
+            if (!(touch > 0)) return result; // nothing can touch (and a grid needs cells of some size)
             double moved = _options.MovedTolerance * diagonal;
             double ratio = _options.MaxGapRatio;
             // Bounds that prune the search without changing its result. With m the distance a

@@ -23,6 +23,16 @@ namespace ExpressionBasis.Solve
         public static TransferResult Run(TransferInput input, TransferOptions options = null,
                                          Progress progress = null, CancellationToken cancel = default)
         {
+            // Closure's contact search runs beside the setup on a worker of its own: if the
+            // transfer fails before it joins the search, the worker stops at its next shape.
+            var abandon = CancellationTokenSource.CreateLinkedTokenSource(cancel);
+            try { return Run(input, options, progress, cancel, abandon.Token); }
+            finally { abandon.Cancel(); abandon.Dispose(); }
+        }
+
+        static TransferResult Run(TransferInput input, TransferOptions options, Progress progress,
+                                  CancellationToken cancel, CancellationToken searchCancel)
+        {
             options ??= new TransferOptions();
             var result = new TransferResult();
             var clock = Stopwatch.StartNew();
@@ -75,7 +85,7 @@ namespace ExpressionBasis.Solve
 
             // Closure's contact search reads the template alone: it starts now, beside the setup below.
             var contactSearch = options.Closure != null
-                ? new OverlappedContactSearch(input, options.Closure, sourceDiagonal, options.DegreeOfParallelism, cancel)
+                ? new OverlappedContactSearch(input, options.Closure, sourceDiagonal, options.DegreeOfParallelism, searchCancel)
                 : null;
 
             // Equations (2)–(5) on the target, equation (1)'s V⁻¹ on the source.
