@@ -185,55 +185,16 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>
-        /// w = L⁻¹ P b for a sparse b (indices and values in A's order; a repeated index adds up),
-        /// over the reach of b's entries in the elimination tree only (the pattern of w: the
-        /// paths from them to the root), returned sparse with positions in C's order, increasing.
-        /// <paramref name="scratch"/> is one thread's (<see cref="NewSparseScratch"/>).
-        /// Closure's constraint rows touch six vertices; their reach is a small part of the factor.
-        /// </summary>
-        public (int[] index, double[] value) ForwardSparse(IReadOnlyList<int> indices, IReadOnlyList<double> values, SparseScratch scratch)
-        {
-            var inverse = _symbolic.Inverse;
-            var parent = _symbolic.Parent;
-            var lp = _symbolic.LColumns;
-            var work = scratch.Work;
-            var mark = scratch.Mark;
-            if (++scratch.Stamp == int.MaxValue) { Array.Clear(mark, 0, mark.Length); scratch.Stamp = 1; }
-            int stamp = scratch.Stamp;
-            var reach = scratch.Reach;
-            reach.Clear();
-            for (int t = 0; t < indices.Count; t++)
-            {
-                int j = inverse[indices[t]];
-                work[j] += values[t];
-                for (; j != -1 && mark[j] != stamp; j = parent[j])
-                {
-                    mark[j] = stamp;
-                    reach.Add(j);
-                }
-            }
-            var order = reach.ToArray();
-            Array.Sort(order); // a child comes before its parent in the tree
-            foreach (int j in order)
-            {
-                int p0 = lp[j], p1 = lp[j + 1];
-                double wj = work[j] /= _values[p0];
-                if (wj == 0) continue;
-                for (int p = p0 + 1; p < p1; p++) work[_rows[p]] -= _values[p] * wj;
-            }
-            var value = new double[order.Length];
-            for (int t = 0; t < order.Length; t++) { value[t] = work[order[t]]; work[order[t]] = 0; }
-            return (order, value);
-        }
-
-        /// <summary>
-        /// <see cref="ForwardSparse"/> for many sparse b at once (<paramref name="indices"/>[i],
-        /// <paramref name="values"/>[i]), each w_i returned without its exact zeros: the b are
-        /// ordered by where they enter the elimination tree, and solved <see cref="SparseBlockWidth"/>
+        /// w_i = L⁻¹ P b_i for many sparse b_i (<paramref name="indices"/>[i] and
+        /// <paramref name="values"/>[i], in A's order; a repeated index adds up), each over the
+        /// reach of its entries in the elimination tree only (the paths from them to the root), and
+        /// returned sparse without its exact zeros, positions in C's order, increasing. Closure's
+        /// constraint rows touch six vertices each; their reaches are a small part of the factor.
+        /// The b are ordered by where they enter the tree and solved <see cref="SparseBlockWidth"/>
         /// at a time over the union of their reaches, so that each column of L on a shared path is
-        /// read once per block, not once per b (closure's rows lie side by side on the lids and the
-        /// lips: their paths to the root are nearly the same). Each w_i gets the same operations
-        /// in the same order as alone: a column outside its own reach holds zero and changes nothing.
+        /// read once per block, not once per b (the rows lie side by side on the lids and the
+        /// lips: their paths to the root are nearly the same). Each w_i gets the same operations in
+        /// the same order as solved alone: a column outside its own reach holds zero and changes nothing.
         /// </summary>
         public (int[] index, double[] value)[] ForwardSparse(int[][] indices, double[][] values, ParallelOptions parallel)
         {
@@ -341,19 +302,6 @@ namespace ExpressionBasis.Solve
             internal readonly List<int> Reach = new List<int>();
             internal SparseBlockScratch(int size) { Work = new double[size * SparseBlockWidth]; Mark = new int[size]; }
         }
-
-        /// <summary>One thread's working memory for <see cref="ForwardSparse"/>: a dense column
-        /// (all zero between calls) and a stamp per position for the reach.</summary>
-        public sealed class SparseScratch
-        {
-            internal readonly double[] Work;
-            internal readonly int[] Mark;
-            internal int Stamp;
-            internal readonly List<int> Reach = new List<int>();
-            internal SparseScratch(int size) { Work = new double[size]; Mark = new int[size]; }
-        }
-
-        public SparseScratch NewSparseScratch() => new SparseScratch(Size);
 
         /// <summary>Slot <paramref name="slot"/> of a block into a column in C's order (no permutation).</summary>
         public static void Unpack(double[] block, int slot, int width, double[] column)

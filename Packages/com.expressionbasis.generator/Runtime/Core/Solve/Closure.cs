@@ -54,7 +54,6 @@ namespace ExpressionBasis.Solve
     /// </summary>
     public sealed class Closure
     {
-
         // Constraint rows over target vertices: row i is Σ Coefficient[j] x[Vertex[j]], j in Start[i]..Start[i+1].
         readonly List<int> _start = new List<int> { 0 };
         readonly List<int> _vertex = new List<int>();
@@ -204,9 +203,7 @@ namespace ExpressionBasis.Solve
                 var solved = system.Factor.ForwardSparse(rowIndex.ToArray(), rowValue.ToArray(), parallel);
                 for (int k = 0; k < liveRows.Count; k++) w[liveRows[k]] = solved[k];
             }
-            int liveCount = 0;
-            foreach (bool l in live) if (l) liveCount++;
-            Report.RowCount = liveCount;
+            Report.RowCount = liveRows.Count;
 
             Parallel.For(0, _shapeRows.Length, parallel, e =>
             {

@@ -15,8 +15,7 @@ namespace ExpressionBasis.Solve
     /// </summary>
     sealed class ContactGrid
     {
-        double _inverseCell;
-        int _mask;
+        HashedCells _cells;
         int[] _start = new int[1];
         int[] _bucketOf = new int[0];
         Entry[] _entry = new Entry[0];
@@ -32,11 +31,9 @@ namespace ExpressionBasis.Solve
         /// of size <paramref name="cell"/>; <paramref name="piece"/> may be null (one piece).</summary>
         public void Build(List<int> vertices, Vec3[] shape, Vec3[] neutral, double[] motion, int[] piece, double cell)
         {
-            _inverseCell = 1 / cell;
             int count = vertices.Count;
-            int buckets = 1;
-            while (buckets < 2 * Math.Max(count, 1)) buckets <<= 1;
-            _mask = buckets - 1;
+            _cells = new HashedCells(count, cell);
+            int buckets = _cells.BucketCount;
             if (_start.Length < buckets + 1) _start = new int[buckets + 1];
             else Array.Clear(_start, 0, buckets + 1);
             if (_entry.Length < count)
@@ -47,7 +44,7 @@ namespace ExpressionBasis.Solve
             }
             for (int i = 0; i < count; i++)
             {
-                int b = Bucket(shape[vertices[i]]);
+                int b = _cells.Of(shape[vertices[i]]);
                 _bucketOf[i] = b;
                 _start[b + 1]++;
             }
@@ -68,14 +65,6 @@ namespace ExpressionBasis.Solve
             }
         }
 
-        int Bucket(Vec3 p) => Bucket((long)Math.Floor(p.X * _inverseCell), (long)Math.Floor(p.Y * _inverseCell), (long)Math.Floor(p.Z * _inverseCell));
-
-        int Bucket(long x, long y, long z)
-        {
-            ulong h = unchecked((ulong)x * 0x9E3779B97F4A7C15UL ^ (ulong)y * 0xC2B2AE3D27D4EB4FUL ^ (ulong)z * 0x165667B19E3779F9UL);
-            return (int)(h >> 32) & _mask;
-        }
-
         /// <summary>
         /// Adds to <paramref name="into"/> each vertex b within <paramref name="radius"/> (at most
         /// the cell size) of a's shape position <paramref name="p"/> that makes a pair with a by the
@@ -88,14 +77,12 @@ namespace ExpressionBasis.Solve
                                double touch, double apart, double ratio, List<ContactPair> into)
         {
             double r2 = radius * radius;
-            long x0 = (long)Math.Floor((p.X - radius) * _inverseCell), x1 = (long)Math.Floor((p.X + radius) * _inverseCell);
-            long y0 = (long)Math.Floor((p.Y - radius) * _inverseCell), y1 = (long)Math.Floor((p.Y + radius) * _inverseCell);
-            long z0 = (long)Math.Floor((p.Z - radius) * _inverseCell), z1 = (long)Math.Floor((p.Z + radius) * _inverseCell);
-            for (long i = x0; i <= x1; i++)
-            for (long j = y0; j <= y1; j++)
-            for (long k = z0; k <= z1; k++)
+            var cells = _cells.Around(p, radius);
+            for (long i = cells.X0; i <= cells.X1; i++)
+            for (long j = cells.Y0; j <= cells.Y1; j++)
+            for (long k = cells.Z0; k <= cells.Z1; k++)
             {
-                int bucket = Bucket(i, j, k);
+                int bucket = _cells.Of(i, j, k);
                 for (int q = _start[bucket], end = _start[bucket + 1]; q < end; q++)
                 {
                     ref var entry = ref _entry[q];

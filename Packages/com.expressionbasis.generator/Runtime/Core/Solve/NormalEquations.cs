@@ -79,9 +79,7 @@ namespace ExpressionBasis.Solve
                 if (!(w > 0)) continue;
                 AddTriangle(op, map.Target[p], w, in sourceGradient[map.Source[p]], x, rx, ry, rz);
             }
-            if (_identity == null) return;
-            for (int t = 0; t < _identity.Length; t++)
-                if (_identity[t] > 0) AddTriangle(op, t, _identity[t], in Identity, x, rx, ry, rz);
+            AddIdentityTriangles(op, x, rx, ry, rz);
         }
 
         /// <summary>
@@ -101,6 +99,12 @@ namespace ExpressionBasis.Solve
                 var gradient = frames.AlignedGradient(map.Source[p], shape, in rotation);
                 AddTriangle(op, map.Target[p], w, in gradient, x, rx, ry, rz);
             }
+            AddIdentityTriangles(op, x, rx, ry, rz);
+        }
+
+        /// <summary>The target triangles beyond the template's reach, each wanting the identity gradient.</summary>
+        void AddIdentityTriangles(TargetGradientOperator op, Vec3[] x, double[] rx, double[] ry, double[] rz)
+        {
             if (_identity == null) return;
             for (int t = 0; t < _identity.Length; t++)
                 if (_identity[t] > 0) AddTriangle(op, t, _identity[t], in Identity, x, rx, ry, rz);

@@ -188,12 +188,12 @@ namespace ExpressionBasis.Solve
         readonly Vec3[] _p;
         readonly int[] _triangles;
         readonly int[][] _kept;     // per piece: its triangles
+        readonly int[][] _vertices; // per piece: its triangles' vertices
         readonly Vec3[] _min, _max; // per piece: the box of those (NaN: none)
         readonly TriangleTree[] _trees;
         readonly PieceTrees _neutral; // for a shape's trees: the neutral's, refitted
         readonly (Vec3 low, Vec3 high) _region; // ... for queries there
         readonly double[] _moved;     // ... and each piece's largest move from the neutral
-        int[][] _vertices;            // the neutral's: each piece's vertices
         Stack<TriangleTree>[] _spare; // the neutral's: refitted trees given back, per piece, to refit into again
 
         /// <param name="pieceTriangles">Each piece's triangles.</param>
@@ -201,12 +201,10 @@ namespace ExpressionBasis.Solve
         {
             _p = positions;
             _triangles = triangles;
-            int pieces = pieceTriangles.Length;
-            _trees = new TriangleTree[pieces];
             _kept = pieceTriangles;
-            _min = new Vec3[pieces];
-            _max = new Vec3[pieces];
-            for (int q = 0; q < pieces; q++) (_min[q], _max[q]) = Box(positions, triangles, _kept[q]);
+            _vertices = VerticesOf(positions.Length, triangles, pieceTriangles);
+            _trees = new TriangleTree[_kept.Length];
+            (_min, _max, _) = Boxes(positions, _vertices, null);
         }
 
         /// <summary>The trees of <paramref name="neutral"/> at a shape's <paramref name="positions"/>,
@@ -217,31 +215,10 @@ namespace ExpressionBasis.Solve
             _triangles = neutral._triangles;
             _neutral = neutral;
             _kept = neutral._kept;
+            _vertices = neutral._vertices;
             _region = region;
-            int pieces = _kept.Length;
-            _trees = new TriangleTree[pieces];
-            _min = new Vec3[pieces];
-            _max = new Vec3[pieces];
-            _moved = new double[pieces];
-            // Each piece's box and largest move, over its vertices.
-            var vertices = neutral.PieceVertices();
-            for (int q = 0; q < pieces; q++)
-            {
-                if (vertices[q].Length == 0) { _min[q] = _max[q] = new Vec3(double.NaN, double.NaN, double.NaN); continue; }
-                var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
-                var hi = -lo;
-                double moved = 0;
-                foreach (int v in vertices[q])
-                {
-                    var x = positions[v];
-                    lo = Vec3.Min(lo, x);
-                    hi = Vec3.Max(hi, x);
-                    moved = Math.Max(moved, (x - neutral._p[v]).Length);
-                }
-                _min[q] = lo;
-                _max[q] = hi;
-                _moved[q] = moved;
-            }
+            _trees = new TriangleTree[_kept.Length];
+            (_min, _max, _moved) = Boxes(positions, _vertices, neutral._p);
         }
 
         /// <summary>Gives this shape's refitted trees back to the neutral's, to be refitted into for
@@ -266,46 +243,54 @@ namespace ExpressionBasis.Solve
             lock (_trees) return _spare?[q] != null && _spare[q].Count > 0 ? _spare[q].Pop() : null;
         }
 
-        /// <summary>Each piece's vertices (those of its triangles), made once.</summary>
-        int[][] PieceVertices()
+        /// <summary>Each piece's vertices (those of its triangles).</summary>
+        static int[][] VerticesOf(int vertexCount, int[] triangles, int[][] pieceTriangles)
         {
-            lock (_trees)
+            var seen = new int[vertexCount];
+            var result = new int[pieceTriangles.Length][];
+            var list = new List<int>();
+            for (int q = 0; q < pieceTriangles.Length; q++)
             {
-                if (_vertices != null) return _vertices;
-                var seen = new int[_p.Length];
-                var result = new int[_kept.Length][];
-                var list = new List<int>();
-                for (int q = 0; q < _kept.Length; q++)
-                {
-                    list.Clear();
-                    foreach (int t in _kept[q])
-                        for (int k = 0; k < 3; k++)
-                        {
-                            int v = _triangles[3 * t + k];
-                            if (seen[v] == q + 1) continue;
-                            seen[v] = q + 1;
-                            list.Add(v);
-                        }
-                    result[q] = list.ToArray();
-                }
-                return _vertices = result;
+                list.Clear();
+                foreach (int t in pieceTriangles[q])
+                    for (int k = 0; k < 3; k++)
+                    {
+                        int v = triangles[3 * t + k];
+                        if (seen[v] == q + 1) continue;
+                        seen[v] = q + 1;
+                        list.Add(v);
+                    }
+                result[q] = list.ToArray();
             }
+            return result;
         }
 
-        /// <summary>The box of <paramref name="triangles"/> (NaN: none).</summary>
-        static (Vec3 min, Vec3 max) Box(Vec3[] positions, int[] triangles, int[] kept)
+        /// <summary>Each piece's box at <paramref name="positions"/> (NaN: no vertex) and, given the
+        /// neutral, the largest distance a vertex of it moved from there.</summary>
+        static (Vec3[] min, Vec3[] max, double[] moved) Boxes(Vec3[] positions, int[][] vertices, Vec3[] neutral)
         {
-            if (kept.Length == 0) return (new Vec3(double.NaN, double.NaN, double.NaN), new Vec3(double.NaN, double.NaN, double.NaN));
-            var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
-            var hi = -lo;
-            foreach (int t in kept)
-                for (int k = 0; k < 3; k++)
+            int pieces = vertices.Length;
+            var min = new Vec3[pieces];
+            var max = new Vec3[pieces];
+            var moved = neutral != null ? new double[pieces] : null;
+            for (int q = 0; q < pieces; q++)
+            {
+                if (vertices[q].Length == 0) { min[q] = max[q] = new Vec3(double.NaN, double.NaN, double.NaN); continue; }
+                var lo = new Vec3(double.MaxValue, double.MaxValue, double.MaxValue);
+                var hi = -lo;
+                double most = 0;
+                foreach (int v in vertices[q])
                 {
-                    var x = positions[triangles[3 * t + k]];
+                    var x = positions[v];
                     lo = Vec3.Min(lo, x);
                     hi = Vec3.Max(hi, x);
+                    if (neutral != null) most = Math.Max(most, (x - neutral[v]).Length);
                 }
-            return (lo, hi);
+                min[q] = lo;
+                max[q] = hi;
+                if (moved != null) moved[q] = most;
+            }
+            return (min, max, moved);
         }
 
         TriangleTree Tree(int q)

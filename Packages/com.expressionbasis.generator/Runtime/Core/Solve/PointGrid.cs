@@ -16,26 +16,23 @@ namespace ExpressionBasis.Solve
     /// </summary>
     public sealed class PointGrid
     {
-        readonly double _inverseCell;
-        readonly int _mask;
+        readonly HashedCells _cells;
         readonly int[] _start;   // bucket b's points are _x/_y/_z[_start[b] .. _start[b + 1])
         readonly double[] _x, _y, _z;
 
         /// <summary>The points p[i] with include[i] (null: all), in cells of size <paramref name="cell"/>.</summary>
         public PointGrid(Vec3[] points, bool[] include, double cell)
         {
-            _inverseCell = 1 / cell;
             int count = 0;
             for (int i = 0; i < points.Length; i++) if (include == null || include[i]) count++;
-            int buckets = 1;
-            while (buckets < 2 * Math.Max(count, 1)) buckets <<= 1;
-            _mask = buckets - 1;
+            _cells = new HashedCells(count, cell);
+            int buckets = _cells.BucketCount;
             var bucketOf = new int[points.Length];
             _start = new int[buckets + 1];
             for (int i = 0; i < points.Length; i++)
             {
                 if (include != null && !include[i]) continue;
-                int b = Bucket(points[i]);
+                int b = _cells.Of(points[i]);
                 bucketOf[i] = b;
                 _start[b + 1]++;
             }
@@ -51,28 +48,17 @@ namespace ExpressionBasis.Solve
             }
         }
 
-        int Bucket(Vec3 p) => Bucket((long)Math.Floor(p.X * _inverseCell), (long)Math.Floor(p.Y * _inverseCell), (long)Math.Floor(p.Z * _inverseCell));
-
-        int Bucket(long x, long y, long z)
-        {
-            ulong h = unchecked((ulong)x * 0x9E3779B97F4A7C15UL ^ (ulong)y * 0xC2B2AE3D27D4EB4FUL ^ (ulong)z * 0x165667B19E3779F9UL);
-            return (int)(h >> 32) & _mask;
-        }
-
         /// <summary>Whether any point lies within <paramref name="radius"/> (at most the cell size)
-        /// of p: the cells the ball around p overlaps (up to three per axis, two where the radius is
-        /// at most half a cell), stopping at the first point found.</summary>
+        /// of p: the cells the ball around p overlaps, stopping at the first point found.</summary>
         public bool AnyWithin(Vec3 p, double radius)
         {
             double r2 = radius * radius;
-            long x0 = (long)Math.Floor((p.X - radius) * _inverseCell), x1 = (long)Math.Floor((p.X + radius) * _inverseCell);
-            long y0 = (long)Math.Floor((p.Y - radius) * _inverseCell), y1 = (long)Math.Floor((p.Y + radius) * _inverseCell);
-            long z0 = (long)Math.Floor((p.Z - radius) * _inverseCell), z1 = (long)Math.Floor((p.Z + radius) * _inverseCell);
-            for (long i = x0; i <= x1; i++)
-            for (long j = y0; j <= y1; j++)
-            for (long k = z0; k <= z1; k++)
+            var cells = _cells.Around(p, radius);
+            for (long i = cells.X0; i <= cells.X1; i++)
+            for (long j = cells.Y0; j <= cells.Y1; j++)
+            for (long k = cells.Z0; k <= cells.Z1; k++)
             {
-                int b = Bucket(i, j, k);
+                int b = _cells.Of(i, j, k);
                 for (int q = _start[b], end = _start[b + 1]; q < end; q++)
                 {
                     double dx = _x[q] - p.X, dy = _y[q] - p.Y, dz = _z[q] - p.Z;

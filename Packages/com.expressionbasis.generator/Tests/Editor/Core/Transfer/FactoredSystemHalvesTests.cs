@@ -1,6 +1,7 @@
 using System;
 using System.Collections.Generic;
 using System.Linq;
+using System.Threading.Tasks;
 using CSparse;
 using CSparse.Double.Factorization;
 using CSparse.Storage;
@@ -83,10 +84,10 @@ namespace ExpressionBasis.Tests.Transfer
             for (int t = 0; t < indices.Count; t++) dense[indices[t]] += values[t];
             var columns = new List<double[]> { dense };
             system.ForwardInPlace(columns);
-            var scratch = system.Factor.NewSparseScratch();
-            var (index, value) = system.Factor.ForwardSparse(indices, values, scratch);
-            // The scratch is left ready: its work column zero, its marks renewed by the next call.
-            var again = system.Factor.ForwardSparse(indices, values, scratch);
+            var one = new ParallelOptions { MaxDegreeOfParallelism = 1 };
+            var (index, value) = system.Factor.ForwardSparse(new[] { indices.ToArray() }, new[] { values.ToArray() }, one)[0];
+            // The same again: nothing is left behind from one solve to the next.
+            var again = system.Factor.ForwardSparse(new[] { indices.ToArray() }, new[] { values.ToArray() }, one)[0];
             Assert.That(again.index, Is.EqualTo(index));
             Assert.That(again.value, Is.EqualTo(value));
             Assert.That(index, Is.Ordered.Ascending);
@@ -97,7 +98,7 @@ namespace ExpressionBasis.Tests.Transfer
         }
 
         [Test]
-        public void ManySparseForwardSolvesInBlocksEqualEachAloneToTheLastBit()
+        public void ManySparseForwardSolvesInBlocksEqualEachAloneToTheLastBitAndTheDenseSolve()
         {
             var a = Matrix(30, 2, 7);
             int n = a.ColumnCount;
@@ -113,15 +114,23 @@ namespace ExpressionBasis.Tests.Transfer
                 indices[i][5] = indices[i][0];
                 values[i] = Enumerable.Range(0, 6).Select(_ => random.NextDouble() - 0.5).ToArray();
             }
-            var many = system.Factor.ForwardSparse(indices, values, new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = 2 });
-            var scratch = system.Factor.NewSparseScratch();
+            var many = system.Factor.ForwardSparse(indices, values, new ParallelOptions { MaxDegreeOfParallelism = 2 });
+            var one = new ParallelOptions { MaxDegreeOfParallelism = 1 };
             for (int i = 0; i < count; i++)
             {
-                var (index, value) = system.Factor.ForwardSparse(indices[i], values[i], scratch);
-                var nonzero = Enumerable.Range(0, index.Length).Where(t => value[t] != 0).ToArray();
-                Assert.That(many[i].index, Is.EqualTo(nonzero.Select(t => index[t]).ToArray()), $"right-hand side {i}: pattern");
-                Assert.That(many[i].value, Is.EqualTo(nonzero.Select(t => value[t]).ToArray()), $"right-hand side {i}: values");
+                // Solved alone: a block of one, the other slots empty.
+                var (index, value) = system.Factor.ForwardSparse(new[] { indices[i] }, new[] { values[i] }, one)[0];
+                Assert.That(many[i].index, Is.EqualTo(index), $"right-hand side {i}: pattern");
+                Assert.That(many[i].value, Is.EqualTo(value), $"right-hand side {i}: values");
                 Assert.That(many[i].index.Length, Is.GreaterThan(0));
+                // And against the dense forward solve.
+                var dense = new double[n];
+                for (int t = 0; t < indices[i].Length; t++) dense[indices[i][t]] += values[i][t];
+                var columns = new List<double[]> { dense };
+                system.ForwardInPlace(columns);
+                var sparse = new double[n];
+                for (int t = 0; t < index.Length; t++) sparse[index[t]] = value[t];
+                Assert.That(RelativeDifference(sparse, columns[0]), Is.LessThan(1e-13), $"right-hand side {i}: against the dense solve");
             }
         }
 
