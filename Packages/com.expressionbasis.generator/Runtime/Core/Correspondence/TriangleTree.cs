@@ -327,6 +327,27 @@ namespace ExpressionBasis.Correspondence
             return best;
         }
 
+        /// <summary>The distance from <paramref name="query"/> to triangle <paramref name="triangle"/> (as
+        /// <see cref="SurfacePoint.Triangle"/> numbers them) with its corners at <paramref name="positions"/>
+        /// (null: the tree's), computed as a query computes it: at the tree's positions, a query's
+        /// closest distance is at most this, which makes it a bound to start a query with.</summary>
+        public double DistanceTo(int triangle, Vec3 query, Vec3[] positions = null)
+        {
+            var p = positions ?? _p;
+            var q = ClosestPointOnTriangle.Find(query, p[_tri[3 * triangle]], p[_tri[3 * triangle + 1]], p[_tri[3 * triangle + 2]], out _, out _, out _);
+            return Math.Sqrt((q - query).LengthSquared);
+        }
+
+        /// <summary>
+        /// A bound to start a query with, from a triangle known to be near (its
+        /// <see cref="DistanceTo"/> the query): just above that distance. The query then opens only
+        /// boxes nearer than that and returns the same triangle and point as one started farther
+        /// out, ties included: the nearest is no farther than that triangle, the order in which
+        /// nodes are visited does not depend on the bound, and of triangles at exactly the same
+        /// distance the first visited is kept either way.
+        /// </summary>
+        public static double BoundAbove(double distance) => Math.Max(distance * (1 + 1e-9), distance + 1e-100);
+
         static bool FacesAway(in Node node, Vec3 unitNormal) => Vec3.Dot(node.ConeAxis, unitNormal) < node.ConeLimit;
 
         static double BoxDistanceSquared(Vec3 p, Vec3 lo, Vec3 hi)

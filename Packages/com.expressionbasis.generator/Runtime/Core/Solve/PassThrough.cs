@@ -22,6 +22,7 @@ namespace ExpressionBasis.Solve
         readonly int[][] _pieceTriangles; // each piece's triangles
         readonly PieceTrees _before;
         readonly Known[] _nearest; // per vertex, in the neutral: the closest point on another piece, and the radius it was searched in
+        readonly EdgeLists _neighbours;
 
         /// <summary>One vertex's cached neutral search, replaced whole (a reference is read or
         /// written at once, so threads need no lock; two that search the same vertex at once
@@ -52,7 +53,14 @@ namespace ExpressionBasis.Solve
             }
             if (pieceCount >= 2) _before = new PieceTrees(neutral, triangles, _pieceTriangles);
             _nearest = new Known[neutral.Length];
+            _neighbours = new EdgeLists(neutral.Length, triangles);
         }
+
+        /// <summary>Why the searches start from a bound (<see cref="TriangleTree.BoundAbove"/>): a query's
+        /// radius is twice or four times the vertex's motion, centimetres around a lip, and a search
+        /// started there tested about 90 triangles before it came near (1.4 M of the ICT job's
+        /// 3.2 M in its check, half as many with the bounds; closure's check was a fifth of that job).</summary>
+        static double Above(double distance) => TriangleTree.BoundAbove(distance);
 
         /// <summary>The vertex's closest point on another piece in the neutral within
         /// <paramref name="radius"/>, searched once per vertex (with the largest radius asked so
@@ -62,7 +70,14 @@ namespace ExpressionBasis.Solve
             var known = Volatile.Read(ref _nearest[v]);
             if (known == null || known.Radius < radius)
             {
-                var (hit, tree) = _before.Closest(_neutral[v], 2 * radius, _piece[v]);
+                // A neighbour's closest point (on the same piece, so on another piece than v's too) bounds v's.
+                double bound = double.PositiveInfinity;
+                for (int k = _neighbours.Start[v]; k < _neighbours.Start[v + 1]; k++)
+                {
+                    var near = Volatile.Read(ref _nearest[_neighbours.Neighbour[k]]);
+                    if (near != null && near.Hit.Found) bound = Math.Min(bound, Above(near.Tree.DistanceTo(near.Hit.Triangle, _neutral[v])));
+                }
+                var (hit, tree) = _before.Closest(_neutral[v], 2 * radius, _piece[v], bound);
                 known = new Known { Radius = 2 * radius, Hit = hit, Tree = tree };
                 Volatile.Write(ref _nearest[v], known);
             }
@@ -79,6 +94,7 @@ namespace ExpressionBasis.Solve
             if (_before == null) return null;
             PieceTrees after = null;
             bool[] flags = null;
+            Dictionary<int, (TriangleTree tree, int triangle)> hits = null; // this shape's closest points so far
             int count = only?.Count ?? _neutral.Length;
             for (int i = 0; i < count; i++)
             {
@@ -91,8 +107,15 @@ namespace ExpressionBasis.Solve
                 var (h0, t0) = Nearest(v, radius);
                 if (!h0.Found || !(Side(t0, h0, _neutral[v]) > 0)) continue;
                 after ??= new PieceTrees(_before, shape, Region(shape, moveTolerance, only));
-                var (h1, t1) = after.Closest(shape[v], radius, p);
+                // The triangle nearest in the neutral, where the shape has moved it, and the
+                // neighbours' nearest in the shape bound the search.
+                hits ??= new Dictionary<int, (TriangleTree, int)>();
+                double bound = Above(t0.DistanceTo(h0.Triangle, shape[v], shape));
+                for (int k = _neighbours.Start[v]; k < _neighbours.Start[v + 1]; k++)
+                    if (hits.TryGetValue(_neighbours.Neighbour[k], out var near)) bound = Math.Min(bound, Above(near.tree.DistanceTo(near.triangle, shape[v])));
+                var (h1, t1) = after.Closest(shape[v], radius, p, bound);
                 if (!h1.Found) continue;
+                hits[v] = (t1, h1.Triangle);
                 var d = shape[v] - h1.Point;
                 double behind = -Vec3.Dot(d, t1.Normal(h1.Triangle)); // > 0 behind the surface
                 bool through = strict ? behind > 0.02 * moved && behind >= 0.5 * d.Length : behind > -0.02 * moved;
@@ -322,10 +345,11 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>The closest point within <paramref name="radius"/> on a piece other than
-        /// <paramref name="exclude"/>, and the tree it is on (for its normal).</summary>
-        public (SurfacePoint hit, TriangleTree tree) Closest(Vec3 query, double radius, int exclude)
+        /// <paramref name="exclude"/>, and the tree it is on (for its normal); <paramref name="bound"/>:
+        /// a distance the closest point is known to lie within (<see cref="TriangleTree.BoundAbove"/>), to start from.</summary>
+        public (SurfacePoint hit, TriangleTree tree) Closest(Vec3 query, double radius, int exclude, double bound = double.PositiveInfinity)
         {
-            var best = new SurfacePoint { Triangle = -1, Distance = radius };
+            var best = new SurfacePoint { Triangle = -1, Distance = Math.Min(radius, bound) };
             TriangleTree bestTree = null;
             for (int q = 0; q < _trees.Length; q++)
             {

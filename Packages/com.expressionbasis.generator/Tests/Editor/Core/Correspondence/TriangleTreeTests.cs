@@ -68,6 +68,52 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(mismatches, Is.Zero);
         }
 
+        /// <summary>
+        /// A query started from a bound just above some triangle's distance (as closure's check
+        /// starts from a neighbour's or the neutral's closest triangle) returns the very triangle
+        /// and point of one started at the radius: with the queries at vertices and edge midpoints,
+        /// where several triangles are exactly as near and the first visited is the one returned,
+        /// and with the bound from the nearest triangle itself (the tightest bound there is).
+        /// </summary>
+        [Test]
+        public void ABoundFromANearTriangleChangesNoQuerysAnswer()
+        {
+            var head = Procedural.SourceNeutral();
+            var positions = head.Positions;
+            var triangles = head.Triangles;
+            int m = triangles.Length / 3;
+            var tree = new TriangleTree(positions, triangles);
+            double diagonal = Bounds.Diagonal(positions);
+            var random = new Random(3);
+            int bounded = 0, ties = 0, differ = 0;
+            for (int q = 0; q < 3000; q++)
+            {
+                int t = random.Next(m);
+                var a = positions[triangles[3 * t]];
+                var b = positions[triangles[3 * t + 1]];
+                var query = q % 3 == 0 ? a : q % 3 == 1 ? 0.5 * (a + b) : a + 0.01 * diagonal * RandomDirection(random);
+                double radius = q % 2 == 0 ? double.PositiveInfinity : 0.03 * diagonal;
+                var plain = tree.Closest(query, Vec3.Zero, radius);
+                // Bounds from the answer itself, from a triangle sharing its corner, and from any triangle.
+                foreach (int from in new[] { plain.Found ? plain.Triangle : t, t, random.Next(m) })
+                {
+                    double bound = Math.Min(radius, TriangleTree.BoundAbove(tree.DistanceTo(from, query)));
+                    if (bound < radius) bounded++;
+                    var started = tree.Closest(query, Vec3.Zero, bound);
+                    bool same = started.Found == plain.Found && (!plain.Found || started.Triangle == plain.Triangle
+                        && started.Point.X == plain.Point.X && started.Point.Y == plain.Point.Y && started.Point.Z == plain.Point.Z);
+                    if (!same) differ++;
+                }
+                if (plain.Found)
+                    for (int u = 0; u < m; u++)
+                        if (u != plain.Triangle && tree.DistanceTo(u, query) == plain.Distance) { ties++; break; }
+            }
+            TestContext.WriteLine($"3000 queries, {bounded} bounded searches, {ties} queries with another triangle exactly as near, {differ} answers changed");
+            Assert.That(ties, Is.GreaterThan(500), "the queries at vertices and edges have exact ties");
+            Assert.That(bounded, Is.GreaterThan(3000));
+            Assert.That(differ, Is.Zero);
+        }
+
         static Vec3 RandomDirection(Random random)
         {
             while (true)
