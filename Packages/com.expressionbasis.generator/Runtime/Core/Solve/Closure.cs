@@ -205,10 +205,18 @@ namespace ExpressionBasis.Solve
             }
             Report.RowCount = liveRows.Count;
 
-            Parallel.For(0, _shapeRows.Length, parallel, e =>
+            // Each shape's live rows, and the Gram of each shape that alone is more than a thread's
+            // share of all the shapes' Gram work (mouthClose: 224 of the ICT head's 613 rows, about
+            // 70% of that work), its rows shared out among the threads first: one thread on it
+            // while the others finished the small shapes left them idle.
+            int shapeCount = _shapeRows.Length;
+            var shapeRowsLive = new List<int>[shapeCount];
+            var shapeOffsetsLive = new List<Vec3>[shapeCount];
+            double work = 0;
+            for (int e = 0; e < shapeCount; e++)
             {
-                var rows = new List<int>();
-                var offsets = new List<Vec3>();
+                var rows = shapeRowsLive[e] = new List<int>();
+                var offsets = shapeOffsetsLive[e] = new List<Vec3>();
                 for (int k = 0; k < _shapeRows[e].Length; k++)
                 {
                     int r = _shapeRows[e][k];
@@ -217,12 +225,24 @@ namespace ExpressionBasis.Solve
                     offsets.Add(_shapeOffsets[e][k]);
                 }
                 Report.ConstraintCounts[e] = rows.Count;
+                work += (double)rows.Count * rows.Count;
+            }
+            int threads = parallel.MaxDegreeOfParallelism > 0 ? parallel.MaxDegreeOfParallelism : Environment.ProcessorCount;
+            var grams = new double[shapeCount][];
+            for (int e = 0; e < shapeCount && threads > 1; e++)
+            {
+                double m = shapeRowsLive[e].Count;
+                if (m * m * threads > work) grams[e] = Gram(RowsOf(shapeRowsLive[e], w), system.Size, parallel, threads);
+            }
+
+            Parallel.For(0, shapeCount, parallel, e =>
+            {
+                var rows = shapeRowsLive[e];
+                var offsets = shapeOffsetsLive[e];
                 int m = rows.Count;
                 if (m == 0) return;
                 // A = Wᵀ W = C_e K⁻¹ C_eᵀ (symmetric positive semi-definite), a small ridge for repeated rows.
-                var shapeW = new (int[] index, double[] value)[m];
-                for (int i = 0; i < m; i++) shapeW[i] = w[rows[i]];
-                var gram = Gram(shapeW, system.Size);
+                var gram = grams[e] ?? Gram(RowsOf(rows, w), system.Size);
                 var a = Matrix<double>.Build.Dense(m, m);
                 double trace = 0;
                 for (int i = 0; i < m; i++)
@@ -269,10 +289,33 @@ namespace ExpressionBasis.Solve
         /// </summary>
         static double[] Gram((int[] index, double[] value)[] rows, int size)
         {
+            var gram = new double[rows.Length * rows.Length];
+            GramRows(rows, new double[size], gram, 0, 1);
+            return gram;
+        }
+
+        /// <summary>The same, its rows shared out among <paramref name="threads"/> (row i to the
+        /// i mod threads'th: the rows grow longer down the triangle), each entry computed as above.</summary>
+        static double[] Gram((int[] index, double[] value)[] rows, int size, ParallelOptions parallel, int threads)
+        {
+            var gram = new double[rows.Length * rows.Length];
+            Parallel.For(0, threads, parallel, p => GramRows(rows, new double[size], gram, p, threads));
+            return gram;
+        }
+
+        static (int[] index, double[] value)[] RowsOf(List<int> rows, (int[] index, double[] value)[] w)
+        {
+            var result = new (int[] index, double[] value)[rows.Count];
+            for (int i = 0; i < result.Length; i++) result[i] = w[rows[i]];
+            return result;
+        }
+
+        /// <summary>Rows first, first + step, … of the lower triangle of Wᵀ W into <paramref name="gram"/>;
+        /// <paramref name="dense"/>: zeros of the system's size, left so.</summary>
+        static void GramRows((int[] index, double[] value)[] rows, double[] dense, double[] gram, int first, int step)
+        {
             int m = rows.Length;
-            var gram = new double[m * m];
-            var dense = new double[size];
-            for (int i = 0; i < m; i++)
+            for (int i = first; i < m; i += step)
             {
                 var (index, value) = rows[i];
                 for (int q = 0; q < index.Length; q++) dense[index[q]] = value[q];
@@ -310,7 +353,6 @@ namespace ExpressionBasis.Solve
                 }
                 for (int q = 0; q < index.Length; q++) dense[index[q]] = 0;
             }
-            return gram;
         }
 
         /// <summary>

@@ -101,7 +101,9 @@ namespace ExpressionBasis.Tests.Transfer
         static double Closure(Vec3[] neutral, Vec3[] shape, int a, int b) =>
             1 - (shape[a] - shape[b]).Length / (neutral[a] - neutral[b]).Length;
 
-        static (double template, double target, TransferResult result) Transfer(bool closure)
+        static (double template, double target, TransferResult result) Transfer(bool closure) => Transfer(closure, 0);
+
+        static (double template, double target, TransferResult result) Transfer(bool closure, int threads)
         {
             var s = MakeSheet();
             var blink = Blink(s);
@@ -113,13 +115,35 @@ namespace ExpressionBasis.Tests.Transfer
                 SourceNeutral = s.Neutral, SourceTriangles = s.Triangles, SourceShapes = new[] { blink },
                 TargetNeutral = target, TargetTriangles = sub.Triangles,
                 Map = sub.Map(s.Triangles.Length / 3), Vertices = sub.Vertices(), DeformedSource = fitted,
-            }, new TransferOptions { Closure = closure ? new ClosureOptions() : null });
+            }, new TransferOptions { Closure = closure ? new ClosureOptions() : null, Threads = threads });
             // Subdivision keeps the original vertices' indices: the rims' middle is the same pair.
             double template = Closure(s.Neutral, blink, s.Upper, s.Lower);
             double onTarget = Closure(target, result.Shapes[0], s.Upper, s.Lower);
             TestContext.WriteLine($"closure {closure}: gap closed {100 * template:F1}% on the template, {100 * onTarget:F1}% on the target " +
                                   $"(gap {(target[s.Upper] - target[s.Lower]).Length:F3} → {(result.Shapes[0][s.Upper] - result.Shapes[0][s.Lower]).Length:F4})");
             return (template, onTarget, result);
+        }
+
+        /// <summary>One thread or several, the same bits: the contact search beside the setup or
+        /// after it, and the one constrained shape's Gram rows shared out among the threads
+        /// (a shape that is more than a thread's share of that work) or computed by one.</summary>
+        [Test]
+        public void ThreadsChangeNoBitOfTheOutput()
+        {
+            var one = Transfer(true, 1).result;
+            Assume.That(one.Closure.ConstraintCounts[0], Is.GreaterThan(8), "the blink is constrained");
+            foreach (int threads in new[] { 2, 3 })
+            {
+                var many = Transfer(true, threads).result;
+                int differ = 0;
+                for (int v = 0; v < one.Shapes[0].Length; v++)
+                {
+                    Vec3 a = one.Shapes[0][v], b = many.Shapes[0][v];
+                    if (BitConverter.DoubleToInt64Bits(a.X) != BitConverter.DoubleToInt64Bits(b.X) || BitConverter.DoubleToInt64Bits(a.Y) != BitConverter.DoubleToInt64Bits(b.Y)
+                        || BitConverter.DoubleToInt64Bits(a.Z) != BitConverter.DoubleToInt64Bits(b.Z)) differ++;
+                }
+                Assert.That(differ, Is.Zero, $"{threads} threads against one");
+            }
         }
 
         [Test]
