@@ -4,9 +4,11 @@
 # Not `dotnet run` (whose build check and host start would be counted): the program that
 # `dotnet publish` or `dotnet build` left, run RUNS times, one line per run, then the load.
 #   usage: tools/time-generate.sh [ICT_DIR] [RUNS] [PROGRAM] [-- extra generate arguments]
-#   PROGRAM: the built expression-basis (default: the ReadyToRun publish, else the Release build):
-#     dotnet publish dotnet/ExpressionBasis.Cli -c Release -r linux-x64 -p:PublishReadyToRun=true
-#     (the SDK restores the crossgen2 pack from NuGet for it) or dotnet build -c Release
+#   PROGRAM: the built expression-basis (default: the publish folder's, else the Release build):
+#     dotnet publish dotnet/ExpressionBasis.Cli -c Release -r linux-x64 -p:NativeAot=true (native code,
+#     compiled ahead of time: the SDK restores the ILCompiler pack from NuGet and links with the system's
+#     C toolchain), or -p:PublishReadyToRun=true (ReadyToRun: the crossgen2 pack); both publish to the
+#     same folder. Or dotnet build -c Release.
 #   KEEP=DIR keeps the last run's outputs in DIR (to byte-compare two builds' outputs).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
