@@ -158,17 +158,19 @@ namespace ExpressionBasis.Meshes
             AppendNumber(sb, v.Z, buffer);
         }
 
-        /// <summary>Shortest round-trip form ("R"), invariant culture: '.' decimals under any locale.</summary>
+        /// <summary>Shortest round-trip form (.NET's "R"), invariant culture: '.' decimals under any
+        /// locale; <see cref="RoundTripNumber"/> (the byte writer's formatter too). Needs a buffer of
+        /// at least <see cref="RoundTripNumber.MaxLength"/> chars.</summary>
         public static void AppendNumber(StringBuilder sb, double value, char[] buffer)
         {
-            if (value == 0) value = 0; // prints "-0" as "0"
-            if (value.TryFormat(buffer, out int written, "R", CultureInfo.InvariantCulture))
-                sb.Append(buffer, 0, written);
-            else
-                sb.Append(value.ToString("R", CultureInfo.InvariantCulture));
+            int written = RoundTripNumber.Format(buffer, 0, value);
+            sb.Append(buffer, 0, written);
         }
 
-        public static string FormatNumber(double value) =>
-            (value == 0 ? 0 : value).ToString("R", CultureInfo.InvariantCulture);
+        public static string FormatNumber(double value)
+        {
+            var buffer = new char[RoundTripNumber.MaxLength];
+            return new string(buffer, 0, RoundTripNumber.Format(buffer, 0, value));
+        }
     }
 }

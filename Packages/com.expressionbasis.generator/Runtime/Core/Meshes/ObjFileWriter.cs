@@ -1,6 +1,5 @@
 using System;
 using System.Collections.Generic;
-using System.Globalization;
 using System.IO;
 using ExpressionBasis.Geometry;
 using ExpressionBasis.IO;
@@ -18,8 +17,8 @@ namespace ExpressionBasis.Meshes
     /// <item>a vertex an expression leaves where the template has it (pinned, or outside the
     /// expression's region: about 60% of the ICT head's vertices in each shape) gets the
     /// template's own line, formatted once: the same double prints the same;</item>
-    /// <item>numbers are formatted straight into a byte buffer (the same "R" formatting, narrowed
-    /// from ASCII chars), with no StringBuilder, no char blocks and no encoder in between.</item>
+    /// <item>numbers are formatted straight into a byte buffer (<see cref="RoundTripNumber"/>, the
+    /// text writer's formatter), with no StringBuilder, no char blocks and no encoder in between.</item>
     /// </list>
     /// Safe to use from several threads at once (each call has its own buffer).
     /// </summary>
@@ -272,21 +271,10 @@ namespace ExpressionBasis.Meshes
         }
 
         /// <summary>
-        /// <see cref="MeshToString.AppendNumber"/>'s text as ASCII bytes: shortest round-trip ("R"),
-        /// invariant culture, "-0" as "0". At most 32 bytes ("-1.2345678901234567E-308" is 24).
+        /// <see cref="MeshToString.AppendNumber"/>'s text as ASCII bytes (both are
+        /// <see cref="RoundTripNumber"/>): shortest round-trip, invariant culture, "-0" as "0".
+        /// At most 32 bytes.
         /// </summary>
-        public static int FormatNumber(byte[] buffer, int at, double value)
-        {
-            if (value == 0) value = 0; // prints "-0" as "0"
-            Span<char> chars = stackalloc char[32];
-            if (value.TryFormat(chars, out int written, "R", CultureInfo.InvariantCulture))
-            {
-                for (int k = 0; k < written; k++) buffer[at + k] = (byte)chars[k];
-                return at + written;
-            }
-            var text = value.ToString("R", CultureInfo.InvariantCulture); // never longer than 32 on .NET; Mono's own "R"
-            for (int k = 0; k < text.Length; k++) buffer[at + k] = (byte)text[k];
-            return at + text.Length;
-        }
+        public static int FormatNumber(byte[] buffer, int at, double value) => RoundTripNumber.Format(buffer, at, value);
     }
 }
