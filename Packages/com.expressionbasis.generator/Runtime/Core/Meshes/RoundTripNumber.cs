@@ -32,8 +32,12 @@ namespace ExpressionBasis.Meshes
         // 10^p as two 64-bit halves, p = 0..22 (the fast path's scales: 3..22).
         static readonly ulong[] Pow10Low = new ulong[23], Pow10High = new ulong[23];
 
+        // "00".."99": two digits per table look-up.
+        static readonly byte[] DigitPairs = new byte[200];
+
         static RoundTripNumber()
         {
+            for (int k = 0; k < 100; k++) { DigitPairs[2 * k] = (byte)('0' + k / 10); DigitPairs[2 * k + 1] = (byte)('0' + k % 10); }
             ulong lo = 1, hi = 0;
             for (int p = 0; p < 23; p++)
             {
@@ -119,6 +123,17 @@ namespace ExpressionBasis.Meshes
             int removed = 0;
             bool roundUp = false;
             int initialLength = vr >= 1000000000000000000UL ? 19 : 18; // |value| 10^p is in [1e17, 2e18)
+            // Two digits at a time first (Ryu's too): one division each instead of two.
+            ulong vpDiv100 = vp / 100, vmDiv100 = vm / 100;
+            if (vpDiv100 > vmDiv100)
+            {
+                ulong vrDiv100 = vr / 100;
+                roundUp = vr - 100 * vrDiv100 >= 50;
+                vr = vrDiv100;
+                vp = vpDiv100;
+                vm = vmDiv100;
+                removed = 2;
+            }
             ulong vpDiv10 = vp / 10, vmDiv10 = vm / 10;
             while (vpDiv10 > vmDiv10)
             {
@@ -175,6 +190,7 @@ namespace ExpressionBasis.Meshes
         /// 32 bits below 10^8 (each digit by itself was half the formatter's time).</summary>
         static void WriteDigits(Span<byte> buffer, int end, ulong value, int count)
         {
+            var pairs = DigitPairs;
             int pos = end;
             while (count >= 8 && value >= 100000000)
             {
@@ -184,10 +200,10 @@ namespace ExpressionBasis.Meshes
                 for (int k = 0; k < 4; k++)
                 {
                     uint pairQ = chunk / 100;
-                    uint pair = chunk - pairQ * 100;
+                    int pair = 2 * (int)(chunk - pairQ * 100);
                     chunk = pairQ;
-                    buffer[--pos] = (byte)('0' + pair % 10);
-                    buffer[--pos] = (byte)('0' + pair / 10);
+                    buffer[--pos] = pairs[pair + 1];
+                    buffer[--pos] = pairs[pair];
                 }
                 count -= 8;
             }
@@ -196,10 +212,10 @@ namespace ExpressionBasis.Meshes
             for (; count >= 2; count -= 2)
             {
                 uint pairQ = rest / 100;
-                uint pair = rest - pairQ * 100;
+                int pair = 2 * (int)(rest - pairQ * 100);
                 rest = pairQ;
-                buffer[--pos] = (byte)('0' + pair % 10);
-                buffer[--pos] = (byte)('0' + pair / 10);
+                buffer[--pos] = pairs[pair + 1];
+                buffer[--pos] = pairs[pair];
             }
             if (count == 1) buffer[--pos] = (byte)('0' + rest % 10);
         }
