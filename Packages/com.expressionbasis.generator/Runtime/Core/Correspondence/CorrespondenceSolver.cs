@@ -105,6 +105,10 @@ namespace ExpressionBasis.Correspondence
             // `deformed` already is, so it is skipped: a whole factorisation and solve saved.
             var weights = (options.HoldMarkers ? new[] { 0.0 } : new double[0]).Concat(options.ClosestPointWeights).ToArray();
             double maxDistance = options.MaxDistance * targetDiagonal;
+            // Each vertex's closest target triangle in the last round that had closest points: a
+            // bound for its search in the next (WarmBound).
+            var previousTriangle = new int[n];
+            for (int v = 0; v < n; v++) previousTriangle[v] = -1;
             foreach (var wc in weights)
             {
                 cancel.ThrowIfCancellationRequested();
@@ -126,7 +130,11 @@ namespace ExpressionBasis.Correspondence
                     Parallel.For(0, n, parallel, v =>
                     {
                         if (column[v] < 0) return;
-                        var hit = targetTree.Closest(deformed[v], normals[v], maxDistance, pieces.TargetTrianglePiece, pieces.TargetsForSourceVertex(v));
+                        var allowed = pieces.TargetsForSourceVertex(v);
+                        double bound = WarmBound(previousTriangle[v], deformed[v], normals[v], maxDistance, target, targetTriangles, targetTree,
+                                                 pieces.TargetTrianglePiece, allowed);
+                        var hit = targetTree.Closest(deformed[v], normals[v], bound, pieces.TargetTrianglePiece, allowed);
+                        previousTriangle[v] = hit.Triangle;
                         if (!hit.Found) return;
                         if (MutualClosest.AnotherPartIsNearer(sourceTree, hit.Point, targetTree.Normal(hit.Triangle), hit.Distance, tolerance,
                                                               pieces.SourceTrianglePiece, pieces.SourcePiecesOfTarget[pieces.TargetTrianglePiece[hit.Triangle]])) return;
@@ -178,6 +186,28 @@ namespace ExpressionBasis.Correspondence
             }
             result.Deformed = deformed;
             return result;
+        }
+
+        /// <summary>
+        /// A search radius for a vertex's closest compatible target point that finds the very point
+        /// the full radius finds, from its closest triangle of the last round (<paramref name="before"/>;
+        /// −1: none): the vertex moved a little, and that triangle, still facing its way and in an
+        /// allowed piece, is a candidate at a distance d, so nothing farther than d can be the
+        /// closest. The tree then opens fewer boxes. Its search visits the same nodes in the same
+        /// order, less those at least as far as the best found so far, so the first triangle at the
+        /// least distance, the one it returns, is found just as before (the margin covers the
+        /// rounding of d; the floor keeps d = 0's square from underflowing).
+        /// </summary>
+        static double WarmBound(int before, Vec3 query, Vec3 normal, double maxDistance, Vec3[] target, int[] targetTriangles,
+                                TriangleTree targetTree, int[] trianglePiece, bool[] allowedPieces)
+        {
+            if (before < 0) return maxDistance;
+            if (normal.LengthSquared > 0 && !(Vec3.Dot(targetTree.Normal(before), normal) > 0)) return maxDistance;
+            if (allowedPieces != null && !allowedPieces[trianglePiece[before]]) return maxDistance;
+            var q = ClosestPointOnTriangle.Find(query, target[targetTriangles[3 * before]], target[targetTriangles[3 * before + 1]],
+                                                target[targetTriangles[3 * before + 2]], out _, out _, out _);
+            double d = Math.Sqrt((q - query).LengthSquared) * (1 + 1e-9) + 1e-150;
+            return Math.Min(d, maxDistance);
         }
 
         /// <summary>w_R Σ ‖v_i − a_i‖² over the free vertices, a_i the aligned position (<see cref="CorrespondenceOptions.RestWeight"/>).</summary>
