@@ -171,9 +171,11 @@ namespace ExpressionBasis.Meshes
             var template = _template;
             if (positions.Count != template.VertexCount)
                 throw new ArgumentException($"{positions.Count} positions for a mesh of {template.VertexCount} vertices");
-            for (int i = 0; i < positions.Count; i++)
-                if (!positions[i].IsFinite)
-                    throw new ArgumentException($"vertex {i} is {positions[i]}: an OBJ never gets a non-finite position");
+            // An array read directly in the per-vertex loops (no interface call per vertex).
+            var points = positions as Vec3[] ?? new List<Vec3>(positions).ToArray();
+            for (int i = 0; i < points.Length; i++)
+                if (!points[i].IsFinite)
+                    throw new ArgumentException($"vertex {i} is {points[i]}: an OBJ never gets a non-finite position");
             if (template.Layout == null)
             {
                 // No file to keep (a mesh built in code): the text writer's canonical form.
@@ -192,8 +194,10 @@ namespace ExpressionBasis.Meshes
             try
             {
                 int at = 0;
-                foreach (var piece in _pieces)
+                var pieces = _pieces;
+                for (int k = 0; k < pieces.Count; k++)
                 {
+                    var piece = pieces[k];
                     if (buffer.Length - at < 256) { stream.Write(buffer, 0, at); at = 0; }
                     switch (piece.Kind)
                     {
@@ -213,14 +217,19 @@ namespace ExpressionBasis.Meshes
                         case ObjLineKind.Position:
                         {
                             int v = piece.Index;
-                            var p = positions[v];
-                            var q = neutral[v];
-                            // Bitwise: -0 and 0 print alike, but only an identical double is sure to print alike.
-                            if (BitConverter.DoubleToInt64Bits(p.X) == BitConverter.DoubleToInt64Bits(q.X) &&
-                                BitConverter.DoubleToInt64Bits(p.Y) == BitConverter.DoubleToInt64Bits(q.Y) &&
-                                BitConverter.DoubleToInt64Bits(p.Z) == BitConverter.DoubleToInt64Bits(q.Z))
+                            var p = points[v];
+                            if (SameBits(p, neutral[v]))
                             {
-                                int start = _neutralStart[v], length = _neutralStart[v + 1] - start;
+                                // This line and the unmoved vertices that follow it, one block of
+                                // the template's own lines (they lie in vertex order there).
+                                int start = _neutralStart[v], next = v + 1;
+                                while (k + 1 < pieces.Count && pieces[k + 1].Kind == ObjLineKind.Position && pieces[k + 1].Index == next &&
+                                       SameBits(points[next], neutral[next]))
+                                {
+                                    k++;
+                                    next++;
+                                }
+                                int length = _neutralStart[next] - start;
                                 if (length > buffer.Length - at) { stream.Write(buffer, 0, at); at = 0; }
                                 if (length > buffer.Length) stream.Write(_neutralLines, start, length);
                                 else { Buffer.BlockCopy(_neutralLines, start, buffer, at, length); at += length; }
@@ -244,6 +253,12 @@ namespace ExpressionBasis.Meshes
             }
             finally { lock (_buffers) _buffers.Push(rented); }
         }
+
+        /// <summary>Bitwise: -0 and 0 print alike, but only an identical double is sure to print alike.</summary>
+        static bool SameBits(Vec3 p, Vec3 q) =>
+            BitConverter.DoubleToInt64Bits(p.X) == BitConverter.DoubleToInt64Bits(q.X) &&
+            BitConverter.DoubleToInt64Bits(p.Y) == BitConverter.DoubleToInt64Bits(q.Y) &&
+            BitConverter.DoubleToInt64Bits(p.Z) == BitConverter.DoubleToInt64Bits(q.Z);
 
         /// <summary>"v x y z" (or "vn x y z") at <paramref name="at"/>; needs 3 × 32 + 4 bytes free.</summary>
         static int FormatVector(byte[] buffer, int at, char kind, Vec3 v)
