@@ -198,7 +198,7 @@ namespace ExpressionBasis.Correspondence
         /// least distance, the one it returns, is found just as before (the margin covers the
         /// rounding of d; the floor keeps d = 0's square from underflowing).
         /// </summary>
-        static double WarmBound(int before, Vec3 query, Vec3 normal, double maxDistance, Vec3[] target, int[] targetTriangles,
+        public static double WarmBound(int before, Vec3 query, Vec3 normal, double maxDistance, Vec3[] target, int[] targetTriangles,
                                 TriangleTree targetTree, int[] trianglePiece, bool[] allowedPieces)
         {
             if (before < 0) return maxDistance;
