@@ -29,6 +29,8 @@ namespace ExpressionBasis.Correspondence
             public List<CorrespondenceRound> Rounds { get; } = new List<CorrespondenceRound>();
             /// <summary>Before the rounds: alignment, the constant terms, the symbolic analysis, the target's tree.</summary>
             public double SetupSeconds { get; set; }
+            /// <summary>The target's tree the fit searched: the one passed in, else one over all its triangles.</summary>
+            public TriangleTree TargetTree { get; set; }
         }
 
         public static Result Deform(Vec3[] source, int[] sourceTriangles, Vec3[] target, int[] targetTriangles,
@@ -94,6 +96,7 @@ namespace ExpressionBasis.Correspondence
                     pieces = new PieceMatching(n, sourceTriangles, target.Length, targetTriangles, markers);
                 });
             targetTree = tree;
+            result.TargetTree = tree;
             var block = new double[3 * size];
             var deformed = (Vec3[])aligned.Clone();
             for (int v = 0; v < n; v++) if (isFixed[v]) deformed[v] = fixedValue[v];
@@ -107,6 +110,7 @@ namespace ExpressionBasis.Correspondence
             double maxDistance = options.MaxDistance * targetDiagonal;
             // Each vertex's closest target triangle in the last round that had closest points: a
             // bound for its search in the next (WarmBound).
+            TriangleTree builtSourceTree = null, refittedSourceTree = null;
             var previousTriangle = new int[n];
             for (int v = 0; v < n; v++) previousTriangle[v] = -1;
             foreach (var wc in weights)
@@ -124,7 +128,13 @@ namespace ExpressionBasis.Correspondence
                 if (wc > 0)
                 {
                     var normals = MeshAdjacency.VertexNormals(deformed, sourceTriangles);
-                    var sourceTree = new TriangleTree(deformed, sourceTriangles, valid);
+                    // The source's own tree, for MutualClosest: built in the first such round, and
+                    // after that the same nodes with their boxes refitted to the moved vertices (a
+                    // pass over the triangles, no sorting). That test asks only whether some
+                    // triangle lies within its bound, which a refitted tree answers as a new one.
+                    TriangleTree sourceTree;
+                    if (builtSourceTree == null) sourceTree = builtSourceTree = new TriangleTree(deformed, sourceTriangles, valid);
+                    else sourceTree = refittedSourceTree = builtSourceTree.Refit(deformed, Everywhere.Low, Everywhere.High, 0, refittedSourceTree);
                     double tolerance = MutualClosest.Tolerance * edge;
                     // The queries in parallel (each writes only its own vertex), the sums in vertex order.
                     Parallel.For(0, n, parallel, v =>
@@ -186,6 +196,13 @@ namespace ExpressionBasis.Correspondence
             }
             result.Deformed = deformed;
             return result;
+        }
+
+        /// <summary>A refitted tree's query box: every query (none of its subtrees left out).</summary>
+        static class Everywhere
+        {
+            public static readonly Vec3 High = new Vec3(double.PositiveInfinity, double.PositiveInfinity, double.PositiveInfinity);
+            public static readonly Vec3 Low = -High;
         }
 
         /// <summary>

@@ -46,8 +46,11 @@ namespace ExpressionBasis.Correspondence
             var targetValid = ValidTriangles(target, targetTriangles);
             var pieces = new PieceMatching(source.Length, sourceTriangles, target.Length, targetTriangles, markers);
             // The deformed source's tree serves M and the vertices; both trees built side by side.
-            TriangleTree sourceTree = null, targetTree = null;
-            System.Threading.Tasks.Parallel.Invoke(new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount },
+            // The fit's target tree is over every triangle: where all are usable it is the very
+            // tree M needs (the same triangles, the same nodes), and is not built again.
+            TriangleTree sourceTree = null, targetTree = Array.IndexOf(targetValid, false) < 0 ? deformation.TargetTree : null;
+            if (targetTree != null) sourceTree = new TriangleTree(deformation.Deformed, sourceTriangles, sourceValid);
+            else System.Threading.Tasks.Parallel.Invoke(new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = Environment.ProcessorCount },
                 () => sourceTree = new TriangleTree(deformation.Deformed, sourceTriangles, sourceValid),
                 () => targetTree = new TriangleTree(target, targetTriangles, targetValid));
             var map = TriangleMapBuilder.Build(deformation.Deformed, sourceTriangles, sourceValid, target, targetTriangles, targetValid,
