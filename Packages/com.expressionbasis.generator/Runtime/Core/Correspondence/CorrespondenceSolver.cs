@@ -141,7 +141,7 @@ namespace ExpressionBasis.Correspondence
                     {
                         if (column[v] < 0) return;
                         var allowed = pieces.TargetsForSourceVertex(v);
-                        double bound = WarmBound(previousTriangle[v], deformed[v], normals[v], maxDistance, target, targetTriangles, targetTree,
+                        double bound = WarmBound(previousTriangle[v], deformed[v], normals[v], maxDistance, targetTree,
                                                  pieces.TargetTrianglePiece, allowed);
                         var hit = targetTree.Closest(deformed[v], normals[v], bound, pieces.TargetTrianglePiece, allowed);
                         previousTriangle[v] = hit.Triangle;
@@ -212,19 +212,15 @@ namespace ExpressionBasis.Correspondence
         /// allowed piece, is a candidate at a distance d, so nothing farther than d can be the
         /// closest. The tree then opens fewer boxes. Its search visits the same nodes in the same
         /// order, less those at least as far as the best found so far, so the first triangle at the
-        /// least distance, the one it returns, is found just as before (the margin covers the
-        /// rounding of d; the floor keeps d = 0's square from underflowing).
+        /// least distance, the one it returns, is found just as before (<see cref="TriangleTree.BoundAbove"/>).
         /// </summary>
-        public static double WarmBound(int before, Vec3 query, Vec3 normal, double maxDistance, Vec3[] target, int[] targetTriangles,
+        public static double WarmBound(int before, Vec3 query, Vec3 normal, double maxDistance,
                                 TriangleTree targetTree, int[] trianglePiece, bool[] allowedPieces)
         {
             if (before < 0) return maxDistance;
             if (normal.LengthSquared > 0 && !(Vec3.Dot(targetTree.Normal(before), normal) > 0)) return maxDistance;
             if (allowedPieces != null && !allowedPieces[trianglePiece[before]]) return maxDistance;
-            var q = ClosestPointOnTriangle.Find(query, target[targetTriangles[3 * before]], target[targetTriangles[3 * before + 1]],
-                                                target[targetTriangles[3 * before + 2]], out _, out _, out _);
-            double d = Math.Sqrt((q - query).LengthSquared) * (1 + 1e-9) + 1e-150;
-            return Math.Min(d, maxDistance);
+            return Math.Min(TriangleTree.BoundAbove(targetTree.DistanceTo(before, query)), maxDistance);
         }
 
         /// <summary>w_R Σ ‖v_i − a_i‖² over the free vertices, a_i the aligned position (<see cref="CorrespondenceOptions.RestWeight"/>).</summary>
@@ -283,7 +279,7 @@ namespace ExpressionBasis.Correspondence
             {
                 distance[v] = -1;
                 if (!fitted[v]) return; // left out (or only in degenerate triangles): not fitted
-                double bound = hasClosest[v] ? (x[v] - closest[v]).Length * (1 + 1e-9) + 1e-300 : double.PositiveInfinity;
+                double bound = hasClosest[v] ? TriangleTree.BoundAbove((x[v] - closest[v]).Length) : double.PositiveInfinity;
                 var hit = targetTree.Closest(x[v], Vec3.Zero, bound);
                 if (hit.Found) distance[v] = hit.Distance;
             });

@@ -39,7 +39,7 @@ namespace ExpressionBasis.Tests.Correspondence
                 int before = q % 7 == 0 ? -1
                     : q % 3 == 0 ? random.Next(m)
                     : tree.Closest(query + 0.003 * diagonal * RandomDirection(random), normal, double.PositiveInfinity, piece, allow).Triangle;
-                double bound = CorrespondenceSolver.WarmBound(before, query, normal, maxDistance, positions, triangles, tree, piece, allow);
+                double bound = CorrespondenceSolver.WarmBound(before, query, normal, maxDistance, tree, piece, allow);
                 Assert.That(bound, Is.LessThanOrEqualTo(maxDistance));
                 if (bound < maxDistance) bounded++;
                 var full = tree.Closest(query, normal, maxDistance, piece, allow);
