@@ -88,7 +88,7 @@ runs as a child process, alone and then two copies at once (Linux: peak read fro
                 options.Quiet = true;
                 try
                 {
-                    return Measure(options, reference, output);
+                    return Measure(options, reference, output, freshOutput: temp != null);
                 }
                 finally
                 {
@@ -121,7 +121,12 @@ runs as a child process, alone and then two copies at once (Linux: peak read fro
 
         const int MeasuredRuns = 3;
 
-        static int Measure(GenerateOptions options, bool reference, TextWriter output)
+        /// <param name="freshOutput">Empty the output folder before each run (the ICT job's, in its own
+        /// temporary folder; never a folder the user named): each run writes new files, as a first
+        /// job and tools/time-generate.sh do. Over files already there, ext4 writes each replaced
+        /// file's blocks out at the rename that replaces it (a guard for programs that rename
+        /// without syncing): about 0.09 s more for the ICT job's 57 files on this machine.</param>
+        static int Measure(GenerateOptions options, bool reference, TextWriter output, bool freshOutput = false)
         {
             // Warm-up on the same input so that JIT compilation is not counted as work.
             new GenerateJob().Run(GenerateCommand.Request(options));
@@ -139,6 +144,7 @@ runs as a child process, alone and then two copies at once (Linux: peak read fro
             {
                 request = null;
                 job = null;
+                if (freshOutput && Directory.Exists(options.OutputFolder)) Directory.Delete(options.OutputFolder, true);
                 GC.Collect();
                 GC.WaitForPendingFinalizers();
                 request = GenerateCommand.Request(options);
