@@ -267,6 +267,34 @@ namespace ExpressionBasis.Correspondence
         public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance = double.PositiveInfinity) =>
             Closest(query, normal, maxDistance, null, null);
 
+        /// <summary>
+        /// <see cref="Closest(Vec3, Vec3, double)"/> started from a guess: <paramref name="hint"/>, a
+        /// triangle near the answer (the one this query point found last round of an ICP, where
+        /// it moved little), or −1 for none. Where the hint passes the normal filter, its own
+        /// distance bounds the search (a nearer triangle must lie in that ball, so the tree prunes
+        /// at once and opens a few leaves instead of a path of boxes from the root). The same
+        /// closest point as without a hint, save which of two triangles at exactly the same
+        /// distance is returned.
+        /// </summary>
+        public SurfacePoint Closest(Vec3 query, Vec3 normal, int hint)
+        {
+            if (hint < 0 || hint >= _normal.Length || normal.LengthSquared > 0 && !(Vec3.Dot(_normal[hint], normal) > 0))
+                return Closest(query, normal, double.PositiveInfinity, null, null);
+            var guess = OnTriangle(query, hint);
+            if (!(guess.Distance < double.PositiveInfinity)) return Closest(query, normal, double.PositiveInfinity, null, null);
+            // The margin covers rounding: the hint itself lies inside the bound, so something is found
+            // (or, where the distance is 0 and the bound's square underflows, the hint is the answer).
+            var hit = Closest(query, normal, guess.Distance * (1 + 1e-9) + 1e-300, null, null);
+            return hit.Found ? hit : guess;
+        }
+
+        /// <summary>The closest point to <paramref name="query"/> on triangle <paramref name="triangle"/> alone.</summary>
+        public SurfacePoint OnTriangle(Vec3 query, int triangle)
+        {
+            var q = ClosestPointOnTriangle.Find(query, _p[_tri[3 * triangle]], _p[_tri[3 * triangle + 1]], _p[_tri[3 * triangle + 2]], out double u, out double v, out double w);
+            return new SurfacePoint { Triangle = triangle, Point = q, U = u, V = v, W = w, Distance = (q - query).Length };
+        }
+
         /// <summary>As above, among triangles whose piece (<paramref name="trianglePiece"/>) is
         /// allowed (<paramref name="allowedPieces"/>; null allows every piece).</summary>
         public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance, int[] trianglePiece, bool[] allowedPieces)

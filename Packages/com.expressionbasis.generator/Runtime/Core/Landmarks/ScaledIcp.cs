@@ -39,6 +39,10 @@ namespace ExpressionBasis.Landmarks
             var distance = new double[n];
             var closest = new Vec3[n];
             var found = new bool[n];
+            // Each sample's triangle of the last round: the next round's search starts from it (a
+            // transform that moved little leaves most samples on or next to it).
+            var last = new int[n];
+            for (int i = 0; i < n; i++) last[i] = -1;
             double residual = double.PositiveInfinity;
             int done = 0;
             for (int round = 0; round <= rounds; round++)
@@ -46,8 +50,9 @@ namespace ExpressionBasis.Landmarks
                 var current = transform;
                 void Query(int i)
                 {
-                    var hit = target.Closest(current.Apply(samples[i]), current.Rotation * normals[i]);
+                    var hit = target.Closest(current.Apply(samples[i]), current.Rotation * normals[i], last[i]);
                     found[i] = hit.Found;
+                    last[i] = hit.Triangle;
                     closest[i] = hit.Point;
                     distance[i] = hit.Found ? hit.Distance : double.PositiveInfinity;
                 }

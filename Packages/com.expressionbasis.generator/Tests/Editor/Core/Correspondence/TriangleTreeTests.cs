@@ -10,7 +10,8 @@ namespace ExpressionBasis.Tests.Correspondence
     /// The tree's closest points against a search of every triangle, with and without the normal
     /// filter (whose normal cones let a query skip whole nodes of triangles facing away), a
     /// distance bound and a piece filter, on the procedural head (lips, eyelids, eyes: surfaces
-    /// facing every way, close together) plus a few degenerate triangles.
+    /// facing every way, close together) plus a few degenerate triangles; and the search started
+    /// from a hint (a nearby query's triangle, as an ICP's last round gives, or any triangle, or none).
     /// </summary>
     public class TriangleTreeTests
     {
@@ -38,7 +39,7 @@ namespace ExpressionBasis.Tests.Correspondence
             double diagonal = Bounds.Diagonal(positions);
             var lo = positions.Aggregate(Vec3.Min);
             var random = new Random(9);
-            int filtered = 0, mismatches = 0;
+            int filtered = 0, mismatches = 0, hinted = 0, hintMismatches = 0;
             for (int q = 0; q < 4000; q++)
             {
                 // Half the queries near the surface (a vertex moved a little), half anywhere in the box.
@@ -63,9 +64,19 @@ namespace ExpressionBasis.Tests.Correspondence
                 if (normal.LengthSquared > 0) filtered++;
                 bool same = hit.Found == (bestTriangle >= 0) && (!hit.Found || Math.Abs(hit.Distance - best) <= 1e-12 * diagonal);
                 if (!same) mismatches++;
+                if (!byPiece && double.IsPositiveInfinity(maxDistance))
+                {
+                    int hint = q % 3 == 1 ? tree.Closest(query + 0.01 * diagonal * RandomDirection(random), normal).Triangle : random.Next(-1, m);
+                    var started = tree.Closest(query, normal, hint);
+                    hinted++;
+                    if (!(started.Found == (bestTriangle >= 0) && (!started.Found || Math.Abs(started.Distance - best) <= 1e-12 * diagonal))) hintMismatches++;
+                }
             }
-            TestContext.WriteLine($"4000 queries ({filtered} with a normal), {mismatches} differ from the search of every triangle");
+            TestContext.WriteLine($"4000 queries ({filtered} with a normal), {mismatches} differ from the search of every triangle; " +
+                                  $"{hinted} started from a hint, {hintMismatches} differ");
+            Assert.That(hinted, Is.GreaterThan(1000));
             Assert.That(mismatches, Is.Zero);
+            Assert.That(hintMismatches, Is.Zero);
         }
 
         static Vec3 RandomDirection(Random random)
