@@ -73,7 +73,8 @@ namespace ExpressionBasis.Landmarks
             {
                 var r = starts[i].Item2;
                 var start = new SimilarityTransform(scale, r, targetCentre - scale * (r * sourceCentre));
-                coarseResults[i] = ScaledIcp.Run(coarse.points, coarse.normals, sourceDiagonal, targetTree, start, CoarseRounds);
+                // Each start's queries on its own thread: the starts already run side by side (a parallel loop of 150 queries inside one costs more than it gains).
+                coarseResults[i] = ScaledIcp.Run(coarse.points, coarse.normals, sourceDiagonal, targetTree, start, CoarseRounds, parallel: false);
             });
             var order = Enumerable.Range(0, starts.Count).Where(i => coarseResults[i].Residual < double.PositiveInfinity)
                                   .OrderBy(i => coarseResults[i].Residual).ToList();
@@ -87,7 +88,7 @@ namespace ExpressionBasis.Landmarks
             var refined = new PoseCandidate[leaders.Count];
             System.Threading.Tasks.Parallel.For(0, leaders.Count, k =>
             {
-                var r = ScaledIcp.Run(fine.points, fine.normals, sourceDiagonal, targetTree, coarseResults[leaders[k]].Transform, FineRounds);
+                var r = ScaledIcp.Run(fine.points, fine.normals, sourceDiagonal, targetTree, coarseResults[leaders[k]].Transform, FineRounds, parallel: leaders.Count < 2);
                 refined[k] = new PoseCandidate { Label = starts[leaders[k]].Item1, Transform = r.Transform, Residual = r.Residual };
             });
             var distinct = new List<PoseCandidate>();
