@@ -290,6 +290,41 @@ namespace ExpressionBasis.Correspondence
             return hit.Found ? hit : guess;
         }
 
+        /// <summary>
+        /// Whether some triangle lies nearer than <paramref name="radius"/> to <paramref name="query"/>
+        /// (any normal): the same as <c>Closest(query, Vec3.Zero, radius).Found</c>, but it stops at
+        /// the first such triangle instead of looking on for the nearest.
+        /// </summary>
+        public bool AnyWithin(Vec3 query, double radius)
+        {
+            if (_nodes.Length == 0) return false;
+            double r2 = radius * radius;
+            Span<int> stack = stackalloc int[_depth + 1];
+            int top = 0;
+            if (BoxDistanceSquared(query, _nodes[0].Min, _nodes[0].Max) < r2) stack[top++] = 0;
+            var nodes = _nodes;
+            while (top > 0)
+            {
+                ref readonly Node node = ref nodes[stack[--top]];
+                if (node.Left < 0)
+                {
+                    for (int i = node.Start, end = node.Start + node.Count; i < end; i++)
+                    {
+                        var q = ClosestPointOnTriangle.Find(query, _corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2], out _, out _, out _);
+                        if ((q - query).LengthSquared < r2) return true;
+                    }
+                    continue;
+                }
+                double dl = BoxDistanceSquared(query, nodes[node.Left].Min, nodes[node.Left].Max);
+                double dr = BoxDistanceSquared(query, nodes[node.Right].Min, nodes[node.Right].Max);
+                // The nearer child on top, so that a triangle within the radius is met early.
+                bool leftNearer = dl < dr;
+                if (leftNearer ? dr < r2 : dl < r2) stack[top++] = leftNearer ? node.Right : node.Left;
+                if (leftNearer ? dl < r2 : dr < r2) stack[top++] = leftNearer ? node.Left : node.Right;
+            }
+            return false;
+        }
+
         /// <summary>The closest point to <paramref name="query"/> on triangle <paramref name="triangle"/> alone.</summary>
         public SurfacePoint OnTriangle(Vec3 query, int triangle)
         {

@@ -18,7 +18,7 @@ namespace ExpressionBasis.Landmarks
         {
             var near = new bool[posed.Length];
             Parallel.For(0, posed.Length, new ParallelOptions { MaxDegreeOfParallelism = System.Environment.ProcessorCount },
-                         v => near[v] = target.Closest(posed[v], Vec3.Zero, radius).Found);
+                         v => near[v] = target.AnyWithin(posed[v], radius));
             var use = new bool[triangles.Length / 3];
             for (int t = 0; t < use.Length; t++)
                 use[t] = near[triangles[3 * t]] || near[triangles[3 * t + 1]] || near[triangles[3 * t + 2]];

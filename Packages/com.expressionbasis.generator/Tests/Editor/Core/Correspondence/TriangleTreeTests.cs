@@ -79,6 +79,29 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(hintMismatches, Is.Zero);
         }
 
+        [Test]
+        public void AnyWithinAgreesWithTheClosestPointsDistance()
+        {
+            var head = Procedural.SourceNeutral();
+            var tree = new TriangleTree(head.Positions, head.Triangles);
+            double diagonal = Bounds.Diagonal(head.Positions);
+            var lo = head.Positions.Aggregate(Vec3.Min);
+            var random = new Random(10);
+            int within = 0, outside = 0, mismatches = 0;
+            for (int q = 0; q < 4000; q++)
+            {
+                var query = lo + diagonal * new Vec3(random.NextDouble(), random.NextDouble(), random.NextDouble()) * 0.6;
+                double radius = diagonal * Math.Pow(10, -3 + 3 * random.NextDouble());
+                bool expected = tree.Closest(query, Vec3.Zero, radius).Found;
+                if (tree.AnyWithin(query, radius) != expected) mismatches++;
+                if (expected) within++; else outside++;
+            }
+            TestContext.WriteLine($"{within} queries with a triangle within the radius, {outside} without, {mismatches} differ");
+            Assert.That(within, Is.GreaterThan(500));
+            Assert.That(outside, Is.GreaterThan(500));
+            Assert.That(mismatches, Is.Zero);
+        }
+
         static Vec3 RandomDirection(Random random)
         {
             while (true)
