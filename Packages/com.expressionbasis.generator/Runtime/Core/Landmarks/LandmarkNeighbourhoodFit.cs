@@ -1,4 +1,5 @@
 using System.Collections.Generic;
+using System.Linq;
 using System.Threading.Tasks;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
@@ -36,25 +37,31 @@ namespace ExpressionBasis.Landmarks
                 int l = landmarks.Landmarks[i].Vertex;
                 placed[i] = fitted[l];
                 var transform = new SimilarityTransform(1, Mat3.Identity, fitted[l] - posed[l]);
+                // Each vertex's last triangle, so that a finer neighbourhood's first queries start where the coarser one's ended.
+                var lastTriangle = new Dictionary<int, int>();
                 foreach (double r in Radii)
                 {
-                    double radius = r * targetDiagonal;
+                    double radius = r * targetDiagonal, radius2 = radius * radius;
                     // A plain loop, not LINQ, over every vertex for every landmark and radius (a weaker JIT, Mono's, keeps up).
                     var within = new List<int>();
                     for (int v = 0; v < posed.Length; v++)
-                        if (inFit[v] && posedNormals[v].LengthSquared > 0 && (posed[v] - posed[l]).Length < radius) within.Add(v);
+                        if (inFit[v] && posedNormals[v].LengthSquared > 0 && (posed[v] - posed[l]).LengthSquared < radius2) within.Add(v);
                     if (within.Count < MinimumPatch) return;
                     // At most about MaximumPatch of them, spread over the index order (as the pose search samples): the wide neighbourhoods hold thousands.
                     int step = System.Math.Max(1, within.Count / MaximumPatch);
                     var points = new List<Vec3>();
                     var normals = new List<Vec3>();
+                    var vertices = new List<int>();
                     for (int k = 0; k < within.Count; k += step)
                     {
                         points.Add(posed[within[k]]);
                         normals.Add(posedNormals[within[k]]);
+                        vertices.Add(within[k]);
                     }
+                    var hints = vertices.Select(v => lastTriangle.TryGetValue(v, out int t) ? t : -1).ToArray();
                     // Only the transform is kept (no residual after the last refit), and the landmarks already run side by side.
-                    var icp = ScaledIcp.Run(points, normals, Bounds.Diagonal(points), target, transform, Rounds, finalResidual: false, parallel: false);
+                    var icp = ScaledIcp.Run(points, normals, Bounds.Diagonal(points), target, transform, Rounds, finalResidual: false, parallel: false, hints: hints);
+                    for (int k = 0; k < vertices.Count; k++) lastTriangle[vertices[k]] = hints[k];
                     if (!(icp.Residual < double.PositiveInfinity) || !(icp.Transform.Scale > 0) || !icp.Transform.Translation.IsFinite) return;
                     transform = icp.Transform;
                 }

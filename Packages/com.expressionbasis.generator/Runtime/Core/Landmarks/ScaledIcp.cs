@@ -30,9 +30,12 @@ namespace ExpressionBasis.Landmarks
         /// <paramref name="finalResidual"/> is false: then it is the last pass's, before the last refit,
         /// for a caller that keeps only the transform (the pass is 1 in rounds + 1 of the queries).
         /// <paramref name="parallel"/> false runs the queries on the calling thread, for a caller that
-        /// already runs several registrations side by side.</summary>
+        /// already runs several registrations side by side. <paramref name="hints"/>, where given (one per
+        /// sample, −1 for none), are the triangles the samples' first queries start from (see
+        /// <see cref="TriangleTree.Closest(Vec3, Vec3, int)"/>), and are left holding the last ones
+        /// found, for a registration that goes on from this one.</summary>
         public static Result Run(IReadOnlyList<Vec3> samples, IReadOnlyList<Vec3> normals, double sampleDiagonal, TriangleTree target,
-                                 SimilarityTransform start, int rounds, bool finalResidual = true, bool parallel = true)
+                                 SimilarityTransform start, int rounds, bool finalResidual = true, bool parallel = true, int[] hints = null)
         {
             var transform = start;
             int n = samples.Count;
@@ -41,8 +44,9 @@ namespace ExpressionBasis.Landmarks
             var found = new bool[n];
             // Each sample's triangle of the last round: the next round's search starts from it (a
             // transform that moved little leaves most samples on or next to it).
-            var last = new int[n];
-            for (int i = 0; i < n; i++) last[i] = -1;
+            if (hints != null && hints.Length != n) throw new ArgumentException("one hint per sample", nameof(hints));
+            var last = hints ?? new int[n];
+            if (hints == null) for (int i = 0; i < n; i++) last[i] = -1;
             double residual = double.PositiveInfinity;
             int done = 0;
             for (int round = 0; round <= rounds; round++)
