@@ -59,9 +59,10 @@ namespace ExpressionBasis.Cli
                     string.Format(CultureInfo.InvariantCulture, "w {0:G3}: {1:F2} s", (double)r["closestPointWeight"], (double)r["seconds"]))));
                 var pose = (Dictionary<string, object>)report["pose"];
                 output.WriteLine(string.Format(CultureInfo.InvariantCulture, "  pose: residual {0:E2}, lead {1:F1}, ambiguous {2}", (double)pose["residual"], (double)pose["lead"], pose["ambiguous"]));
+                // Each pair against its own landmark's true vertex (by source vertex: a landmark left out shifts the order).
                 var markers = Correspondence.MarkerSet.Read(files["markers.json"]);
                 double diagonal = Bounds.Diagonal(positions);
-                var d = markers.Pairs.Select((m, i) => (positions[m.Target] - positions[permutation[landmarks.Landmarks[i].Vertex]]).Length / diagonal).OrderBy(x => x).ToList();
+                var d = markers.Pairs.Select(m => (positions[m.Target] - positions[permutation[m.Source]]).Length / diagonal).OrderBy(x => x).ToList();
                 output.WriteLine(FormattableString.Invariant($"  suggested markers from the true landmarks: median {100 * d[d.Count / 2]:F2}%, worst {100 * d.Last():F2}% of the diagonal"));
                 return 0;
             }
