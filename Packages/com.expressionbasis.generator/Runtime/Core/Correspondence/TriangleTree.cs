@@ -189,13 +189,18 @@ namespace ExpressionBasis.Correspondence
                 _nodes[index] = node;
                 return level;
             }
-            // Split at the median of the widest axis of the centroids (sorted by key: a
-            // comparison delegate per step cost most of the build).
+            // Split at the median of the widest axis of the centroids (by key: a comparison
+            // delegate per step cost most of the build). Only the median's place matters to the
+            // halves, each ordered anew by its own split, so a selection does (linear, where a sort
+            // is n log n at every level); the last split above the leaves sorts, so that a leaf's
+            // triangles keep the order a sort gives (which of two triangles exactly as near a
+            // query finds first).
             var extent = chi - clo;
             int axis = extent.X >= extent.Y && extent.X >= extent.Z ? 0 : extent.Y >= extent.Z ? 1 : 2;
             for (int i = start; i < start + count; i++) key[i] = centroid[_order[i]][axis];
-            Array.Sort(key, _order, start, count);
             int half = count / 2;
+            if (count <= 2 * LeafSize) Array.Sort(key, _order, start, count);
+            else SelectMedian(key, _order, start, start + count - 1, start + half);
             node.Left = index + 1;
             node.Right = index + 1 + NodeCount(half);
             _nodes[index] = node;
@@ -212,6 +217,39 @@ namespace ExpressionBasis.Correspondence
             normalSums[index] = normalSums[node.Left] + normalSums[node.Right];
             (_nodes[index].ConeAxis, _nodes[index].ConeLimit) = ConeTest(start, count, normalSums[index]);
             return Math.Max(left, right);
+        }
+
+        /// <summary>
+        /// Reorders key[left..right] (and item with it) so that key[nth] is the value a sort would
+        /// put there, none before it larger and none after it smaller (Hoare's selection, the
+        /// pivot the median of three).
+        /// </summary>
+        static void SelectMedian(double[] key, int[] item, int left, int right, int nth)
+        {
+            void Swap(int a, int b)
+            {
+                (key[a], key[b]) = (key[b], key[a]);
+                (item[a], item[b]) = (item[b], item[a]);
+            }
+            while (right > left)
+            {
+                int mid = left + (right - left) / 2;
+                if (key[mid] < key[left]) Swap(left, mid);
+                if (key[right] < key[left]) Swap(left, right);
+                if (key[right] < key[mid]) Swap(mid, right);
+                double pivot = key[mid];
+                int i = left, j = right;
+                while (i <= j)
+                {
+                    while (key[i] < pivot) i++;
+                    while (key[j] > pivot) j--;
+                    if (i <= j) { Swap(i, j); i++; j--; }
+                }
+                // Now key[left..j] ≤ pivot ≤ key[i..right], and any place between holds the pivot.
+                if (nth <= j) right = j;
+                else if (nth >= i) left = i;
+                else return;
+            }
         }
 
         /// <summary>
