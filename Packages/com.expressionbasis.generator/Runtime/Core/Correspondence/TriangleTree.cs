@@ -189,13 +189,18 @@ namespace ExpressionBasis.Correspondence
                 _nodes[index] = node;
                 return level;
             }
-            // Split at the median of the widest axis of the centroids (sorted by key: a
-            // comparison delegate per step cost most of the build).
+            // Split at the median of the widest axis of the centroids (by key: a comparison
+            // delegate per step cost most of the build). Only the median's place matters to the
+            // halves, each ordered anew by its own split, so a selection does (linear, where a sort
+            // is n log n at every level); the last split above the leaves sorts, so that a leaf's
+            // triangles keep the order a sort gives (which of two triangles exactly as near a
+            // query finds first).
             var extent = chi - clo;
             int axis = extent.X >= extent.Y && extent.X >= extent.Z ? 0 : extent.Y >= extent.Z ? 1 : 2;
             for (int i = start; i < start + count; i++) key[i] = centroid[_order[i]][axis];
-            Array.Sort(key, _order, start, count);
             int half = count / 2;
+            if (count <= 2 * LeafSize) Array.Sort(key, _order, start, count);
+            else SelectMedian(key, _order, start, start + count - 1, start + half);
             node.Left = index + 1;
             node.Right = index + 1 + NodeCount(half);
             _nodes[index] = node;
@@ -212,6 +217,39 @@ namespace ExpressionBasis.Correspondence
             normalSums[index] = normalSums[node.Left] + normalSums[node.Right];
             (_nodes[index].ConeAxis, _nodes[index].ConeLimit) = ConeTest(start, count, normalSums[index]);
             return Math.Max(left, right);
+        }
+
+        /// <summary>
+        /// Reorders key[left..right] (and item with it) so that key[nth] is the value a sort would
+        /// put there, none before it larger and none after it smaller (Hoare's selection, the
+        /// pivot the median of three).
+        /// </summary>
+        static void SelectMedian(double[] key, int[] item, int left, int right, int nth)
+        {
+            void Swap(int a, int b)
+            {
+                (key[a], key[b]) = (key[b], key[a]);
+                (item[a], item[b]) = (item[b], item[a]);
+            }
+            while (right > left)
+            {
+                int mid = left + (right - left) / 2;
+                if (key[mid] < key[left]) Swap(left, mid);
+                if (key[right] < key[left]) Swap(left, right);
+                if (key[right] < key[mid]) Swap(mid, right);
+                double pivot = key[mid];
+                int i = left, j = right;
+                while (i <= j)
+                {
+                    while (key[i] < pivot) i++;
+                    while (key[j] > pivot) j--;
+                    if (i <= j) { Swap(i, j); i++; j--; }
+                }
+                // Now key[left..j] ≤ pivot ≤ key[i..right], and any place between holds the pivot.
+                if (nth <= j) right = j;
+                else if (nth >= i) left = i;
+                else return;
+            }
         }
 
         /// <summary>
@@ -246,6 +284,8 @@ namespace ExpressionBasis.Correspondence
         }
 
         const double ConeMargin = 1e-6;
+        /// <summary>The plane test's margin (on squared distances), for rounding: it only makes the test skip less.</summary>
+        const double PlaneMargin = 1 + 1e-9;
 
         /// <summary>The sum of the unit normals of _order[start, start + count) (zero ones, degenerate triangles, add nothing).</summary>
         Vec3 NormalSum(int start, int count)
@@ -266,6 +306,69 @@ namespace ExpressionBasis.Correspondence
         /// </summary>
         public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance = double.PositiveInfinity) =>
             Closest(query, normal, maxDistance, null, null);
+
+        /// <summary>
+        /// <see cref="Closest(Vec3, Vec3, double)"/> started from a guess: <paramref name="hint"/>, a
+        /// triangle near the answer (the one this query point found last round of an ICP, where
+        /// it moved little), or −1 for none. Where the hint passes the normal filter, its own
+        /// distance bounds the search (a nearer triangle must lie in that ball, so the tree prunes
+        /// at once and opens a few leaves instead of a path of boxes from the root). The same
+        /// closest point as without a hint, save which of two triangles at exactly the same
+        /// distance is returned.
+        /// </summary>
+        public SurfacePoint Closest(Vec3 query, Vec3 normal, int hint)
+        {
+            if (hint < 0 || hint >= _normal.Length || normal.LengthSquared > 0 && !(Vec3.Dot(_normal[hint], normal) > 0))
+                return Closest(query, normal, double.PositiveInfinity, null, null);
+            var guess = OnTriangle(query, hint);
+            if (!(guess.Distance < double.PositiveInfinity)) return Closest(query, normal, double.PositiveInfinity, null, null);
+            // The margin covers rounding: the hint itself lies inside the bound, so something is found
+            // (or, where the distance is 0 and the bound's square underflows, the hint is the answer).
+            var hit = Closest(query, normal, guess.Distance * (1 + 1e-9) + 1e-300, null, null);
+            return hit.Found ? hit : guess;
+        }
+
+        /// <summary>
+        /// Whether some triangle lies nearer than <paramref name="radius"/> to <paramref name="query"/>
+        /// (any normal): the same as <c>Closest(query, Vec3.Zero, radius).Found</c>, but it stops at
+        /// the first such triangle instead of looking on for the nearest.
+        /// </summary>
+        public bool AnyWithin(Vec3 query, double radius)
+        {
+            if (_nodes.Length == 0) return false;
+            double r2 = radius * radius;
+            Span<int> stack = stackalloc int[_depth + 1];
+            int top = 0;
+            if (BoxDistanceSquared(query, _nodes[0].Min, _nodes[0].Max) < r2) stack[top++] = 0;
+            var nodes = _nodes;
+            while (top > 0)
+            {
+                ref readonly Node node = ref nodes[stack[--top]];
+                if (node.Left < 0)
+                {
+                    for (int i = node.Start, end = node.Start + node.Count; i < end; i++)
+                    {
+                        var q = ClosestPointOnTriangle.Find(query, _corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2], out _, out _, out _);
+                        if ((q - query).LengthSquared < r2) return true;
+                    }
+                    continue;
+                }
+                double dl = BoxDistanceSquared(query, nodes[node.Left].Min, nodes[node.Left].Max);
+                double dr = BoxDistanceSquared(query, nodes[node.Right].Min, nodes[node.Right].Max);
+                // The nearer child on top, so that a triangle within the radius is met early.
+                bool leftNearer = dl < dr;
+                if (leftNearer ? dr < r2 : dl < r2) stack[top++] = leftNearer ? node.Right : node.Left;
+                if (leftNearer ? dl < r2 : dr < r2) stack[top++] = leftNearer ? node.Left : node.Right;
+            }
+            return false;
+        }
+
+        /// <summary>The closest point to <paramref name="query"/> on triangle <paramref name="triangle"/> alone.</summary>
+        public SurfacePoint OnTriangle(Vec3 query, int triangle)
+        {
+            var q = ClosestPointOnTriangle.Find(query, _p[_tri[3 * triangle]], _p[_tri[3 * triangle + 1]], _p[_tri[3 * triangle + 2]], out double u, out double v, out double w);
+            return new SurfacePoint { Triangle = triangle, Point = q, U = u, V = v, W = w, Distance = (q - query).Length };
+        }
 
         /// <summary>As above, among triangles whose piece (<paramref name="trianglePiece"/>) is
         /// allowed (<paramref name="allowedPieces"/>; null allows every piece).</summary>
@@ -298,7 +401,12 @@ namespace ExpressionBasis.Correspondence
                         if (filter && !(Vec3.Dot(_placeNormal[i], normal) > 0)) continue;
                         int t = _order[i];
                         if (allowedPieces != null && !allowedPieces[trianglePiece[t]]) continue;
-                        var q = ClosestPointOnTriangle.Find(query, _corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
+                        // The distance to the triangle's plane bounds the distance to the triangle from
+                        // below: a triangle whose plane is no nearer than the best so far cannot be nearer.
+                        var a = _corner[3 * i];
+                        double h = Vec3.Dot(query - a, _placeNormal[i]);
+                        if (h * h > best2 * PlaneMargin) continue;
+                        var q = ClosestPointOnTriangle.Find(query, a, _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
                         double d2 = (q - query).LengthSquared;
                         if (d2 < best2)
                         {
