@@ -284,8 +284,6 @@ namespace ExpressionBasis.Correspondence
         }
 
         const double ConeMargin = 1e-6;
-        /// <summary>The plane test's margin (on squared distances), for rounding: it only makes the test skip less.</summary>
-        const double PlaneMargin = 1 + 1e-9;
 
         /// <summary>The sum of the unit normals of _order[start, start + count) (zero ones, degenerate triangles, add nothing).</summary>
         Vec3 NormalSum(int start, int count)
@@ -401,12 +399,7 @@ namespace ExpressionBasis.Correspondence
                         if (filter && !(Vec3.Dot(_placeNormal[i], normal) > 0)) continue;
                         int t = _order[i];
                         if (allowedPieces != null && !allowedPieces[trianglePiece[t]]) continue;
-                        // The distance to the triangle's plane bounds the distance to the triangle from
-                        // below: a triangle whose plane is no nearer than the best so far cannot be nearer.
-                        var a = _corner[3 * i];
-                        double h = Vec3.Dot(query - a, _placeNormal[i]);
-                        if (h * h > best2 * PlaneMargin) continue;
-                        var q = ClosestPointOnTriangle.Find(query, a, _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
+                        var q = ClosestPointOnTriangle.Find(query, _corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
                         double d2 = (q - query).LengthSquared;
                         if (d2 < best2)
                         {
