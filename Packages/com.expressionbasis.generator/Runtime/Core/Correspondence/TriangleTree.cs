@@ -33,6 +33,8 @@ namespace ExpressionBasis.Correspondence
         readonly Node[] _nodes;
         readonly Vec3[] _corner; // 3 per place
         readonly Vec3[] _placeNormal;
+        readonly double[] _planeSlack; // per place: PlaneSlack's σ², how far the plane test may be off per unit of distance to the first corner
+        double _extent;                // the largest |coordinate| of the corners (the rounding of positions)
         readonly int _depth;
 
         const int LeafSize = 8;
@@ -75,11 +77,14 @@ namespace ExpressionBasis.Correspondence
             if (_order.Length > 0) _depth = Build(0, _order.Length, 0, 1, centroid, new double[_order.Length], new Vec3[_nodes.Length]);
             _corner = new Vec3[3 * _order.Length];
             _placeNormal = new Vec3[_order.Length];
+            _planeSlack = new double[_order.Length];
             for (int i = 0; i < _order.Length; i++)
             {
                 int t = _order[i];
                 for (int k = 0; k < 3; k++) _corner[3 * i + k] = positions[triangles[3 * t + k]];
                 _placeNormal[i] = _normal[t];
+                _planeSlack[i] = PlaneSlack(_corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2]);
+                for (int k = 0; k < 3; k++) _extent = Math.Max(_extent, MaxAbs(_corner[3 * i + k]));
             }
         }
 
@@ -112,6 +117,7 @@ namespace ExpressionBasis.Correspondence
             _normal = recycle?._normal ?? new Vec3[_tri.Length / 3];
             _corner = recycle?._corner ?? new Vec3[3 * _order.Length];
             _placeNormal = recycle?._placeNormal ?? new Vec3[_order.Length];
+            _planeSlack = recycle?._planeSlack ?? new double[_order.Length];
             _nodes = recycle?._nodes ?? new Node[built._nodes.Length];
             Array.Copy(built._nodes, _nodes, _nodes.Length);
             // The cones of the built tree's normals no longer hold: none is kept (a query with a
@@ -149,6 +155,8 @@ namespace ExpressionBasis.Correspondence
                 _corner[3 * i + 1] = b;
                 _corner[3 * i + 2] = c;
                 _placeNormal[i] = _normal[t] = Vec3.Cross(b - a, c - a).Normalized();
+                _planeSlack[i] = PlaneSlack(a, b, c);
+                _extent = Math.Max(_extent, Math.Max(MaxAbs(a), Math.Max(MaxAbs(b), MaxAbs(c))));
                 lo = Vec3.Min(lo, Vec3.Min(a, Vec3.Min(b, c)));
                 hi = Vec3.Max(hi, Vec3.Max(a, Vec3.Max(b, c)));
             }
@@ -311,19 +319,17 @@ namespace ExpressionBasis.Correspondence
         /// it moved little), or −1 for none. Where the hint passes the normal filter, its own
         /// distance bounds the search (a nearer triangle must lie in that ball, so the tree prunes
         /// at once and opens a few leaves instead of a path of boxes from the root). The same
-        /// closest point as without a hint, save which of two triangles at exactly the same
-        /// distance is returned.
+        /// triangle and point as without a hint (<see cref="BoundAbove"/>).
         /// </summary>
         public SurfacePoint Closest(Vec3 query, Vec3 normal, int hint)
         {
             if (hint < 0 || hint >= _normal.Length || normal.LengthSquared > 0 && !(Vec3.Dot(_normal[hint], normal) > 0))
                 return Closest(query, normal, double.PositiveInfinity, null, null);
-            var guess = OnTriangle(query, hint);
-            if (!(guess.Distance < double.PositiveInfinity)) return Closest(query, normal, double.PositiveInfinity, null, null);
-            // The margin covers rounding: the hint itself lies inside the bound, so something is found
-            // (or, where the distance is 0 and the bound's square underflows, the hint is the answer).
-            var hit = Closest(query, normal, guess.Distance * (1 + 1e-9) + 1e-300, null, null);
-            return hit.Found ? hit : guess;
+            double distance = DistanceTo(hint, query);
+            var hit = distance < double.PositiveInfinity ? Closest(query, normal, BoundAbove(distance), null, null) : default;
+            // The hint lies within the bound, so something is found; the fallback is for a hint the
+            // search cannot accept (a degenerate triangle under a normal filter).
+            return hit.Found ? hit : Closest(query, normal, double.PositiveInfinity, null, null);
         }
 
         /// <summary>
@@ -361,13 +367,6 @@ namespace ExpressionBasis.Correspondence
             return false;
         }
 
-        /// <summary>The closest point to <paramref name="query"/> on triangle <paramref name="triangle"/> alone.</summary>
-        public SurfacePoint OnTriangle(Vec3 query, int triangle)
-        {
-            var q = ClosestPointOnTriangle.Find(query, _p[_tri[3 * triangle]], _p[_tri[3 * triangle + 1]], _p[_tri[3 * triangle + 2]], out double u, out double v, out double w);
-            return new SurfacePoint { Triangle = triangle, Point = q, U = u, V = v, W = w, Distance = (q - query).Length };
-        }
-
         /// <summary>As above, among triangles whose piece (<paramref name="trianglePiece"/>) is
         /// allowed (<paramref name="allowedPieces"/>; null allows every piece).</summary>
         public SurfacePoint Closest(Vec3 query, Vec3 normal, double maxDistance, int[] trianglePiece, bool[] allowedPieces)
@@ -379,6 +378,8 @@ namespace ExpressionBasis.Correspondence
             // A normal too small or too large to normalise still filters triangles, but not nodes.
             bool cone = filter && unit.LengthSquared > 0 && unit.IsFinite;
             double best2 = maxDistance * maxDistance;
+            double roundoff = 64 * Epsilon * Math.Max(_extent, MaxAbs(query));
+            double roundoff2 = roundoff * roundoff;
             // Depth-first with an explicit stack of (node, its box's squared distance): at most
             // one pending sibling per level, so depth + 1 places suffice.
             Span<int> stack = stackalloc int[_depth + 1];
@@ -399,7 +400,13 @@ namespace ExpressionBasis.Correspondence
                         if (filter && !(Vec3.Dot(_placeNormal[i], normal) > 0)) continue;
                         int t = _order[i];
                         if (allowedPieces != null && !allowedPieces[trianglePiece[t]]) continue;
-                        var q = ClosestPointOnTriangle.Find(query, _corner[3 * i], _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
+                        // The triangle's plane is no farther than the triangle: where the plane is
+                        // clearly farther than the best so far (PlaneSlack), so is the triangle.
+                        var a = _corner[3 * i];
+                        var e = query - a;
+                        double h = Vec3.Dot(e, _placeNormal[i]);
+                        if (h * h > best2 * (1 + 1e-6) + 2e6 * (e.LengthSquared * _planeSlack[i] + roundoff2)) continue;
+                        var q = ClosestPointOnTriangle.Find(query, a, _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
                         double d2 = (q - query).LengthSquared;
                         if (d2 < best2)
                         {
@@ -448,6 +455,31 @@ namespace ExpressionBasis.Correspondence
         /// distance the first visited is kept either way.
         /// </summary>
         public static double BoundAbove(double distance) => Math.Max(distance * (1 + 1e-9), distance + 1e-100);
+
+        const double Epsilon = 1.1102230246251565e-16; // 2^-53, a double's rounding
+
+        static double MaxAbs(Vec3 p) => Math.Max(Math.Abs(p.X), Math.Max(Math.Abs(p.Y), Math.Abs(p.Z)));
+
+        /// <summary>
+        /// σ² for the plane test: the computed plane distance h = (q − a)·n̂ of a query q is within
+        /// |q − a| σ of the true plane's, plus the rounding of positions (the query's roundoff),
+        /// so the triangle lies at least |h| − |q − a| σ − roundoff away, and is skipped only when that
+        /// is farther than the best so far (the test's squared form is looser by a factor
+        /// (1 + 10⁻⁶) and 2·10⁶ on the slack: no square root per triangle). σ = 14 ε |u| |v| / |u × v|
+        /// + 10 ε with u, v the edges from a (the cross product's rounding over its length: large
+        /// for a sliver, whose computed normal may point almost anywhere), ∞ for a degenerate one.
+        /// Why: most triangles a query tests lie beside it, not in front, and are ruled out by
+        /// a dot product instead of a closest point (the landmarks' fits: a third fewer).
+        /// </summary>
+        static double PlaneSlack(Vec3 a, Vec3 b, Vec3 c)
+        {
+            var u = b - a;
+            var v = c - a;
+            double w = Vec3.Cross(u, v).Length;
+            if (!(w > 0) || double.IsInfinity(w)) return double.PositiveInfinity;
+            double sigma = 14 * Epsilon * u.Length * v.Length / w + 10 * Epsilon;
+            return sigma * sigma;
+        }
 
         static bool FacesAway(in Node node, Vec3 unitNormal) => Vec3.Dot(node.ConeAxis, unitNormal) < node.ConeLimit;
 

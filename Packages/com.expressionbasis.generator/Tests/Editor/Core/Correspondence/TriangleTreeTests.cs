@@ -27,6 +27,18 @@ namespace ExpressionBasis.Tests.Correspondence
                 int v = (k * 97) % head.VertexCount;
                 tri.AddRange(new[] { v, v, (v + 1) % head.VertexCount });
             }
+            // Slivers (an angle of 1e-7 to 1e-13 rad): their computed normals may point almost
+            // anywhere, so the plane test must not rule them out (PlaneSlack).
+            double size = Bounds.Diagonal(p.ToArray());
+            for (int k = 0; k < 6; k++)
+            {
+                int v = (k * 131 + 7) % head.VertexCount;
+                var a = p[v];
+                var b = a + 0.05 * size * new Vec3(1, 0.3 * k, -0.2);
+                var c = 0.5 * (a + b) + Math.Pow(10, -7 - k) * size * new Vec3(0.1, 1, 0.4);
+                tri.AddRange(new[] { p.Count, p.Count + 1, p.Count + 2 });
+                p.AddRange(new[] { a, b, c });
+            }
             var positions = p.ToArray();
             var triangles = tri.ToArray();
             int m = triangles.Length / 3;
@@ -40,8 +52,26 @@ namespace ExpressionBasis.Tests.Correspondence
             var lo = positions.Aggregate(Vec3.Min);
             var random = new Random(9);
             int filtered = 0, mismatches = 0, hinted = 0, hintMismatches = 0;
-            for (int q = 0; q < 4000; q++)
+            int sliverStart = m - 6;
+            for (int q = 0; q < 6000; q++)
             {
+                // The last third of the queries right beside a sliver, where it is often the nearest.
+                if (q >= 4000)
+                {
+                    int t = sliverStart + q % 6;
+                    var mid = (positions[triangles[3 * t]] + positions[triangles[3 * t + 1]]) * 0.5;
+                    var near = mid + 1e-4 * diagonal * random.NextDouble() * RandomDirection(random);
+                    var hitNear = tree.Closest(near, Vec3.Zero);
+                    double bestNear = double.PositiveInfinity;
+                    for (int u = 0; u < m; u++)
+                    {
+                        var c = ClosestPointOnTriangle.Find(near, positions[triangles[3 * u]], positions[triangles[3 * u + 1]], positions[triangles[3 * u + 2]], out _, out _, out _);
+                        double dn = (c - near).Length;
+                        if (dn < bestNear) bestNear = dn; // a degenerate triangle gives NaN
+                    }
+                    if (!(Math.Abs(hitNear.Distance - bestNear) <= 1e-12 * diagonal)) mismatches++;
+                    continue;
+                }
                 // Half the queries near the surface (a vertex moved a little), half anywhere in the box.
                 var query = q % 2 == 0
                     ? positions[random.Next(positions.Length)] + 0.02 * diagonal * RandomDirection(random)
@@ -72,7 +102,7 @@ namespace ExpressionBasis.Tests.Correspondence
                     if (!(started.Found == (bestTriangle >= 0) && (!started.Found || Math.Abs(started.Distance - best) <= 1e-12 * diagonal))) hintMismatches++;
                 }
             }
-            TestContext.WriteLine($"4000 queries ({filtered} with a normal), {mismatches} differ from the search of every triangle; " +
+            TestContext.WriteLine($"6000 queries (2000 beside a sliver) ({filtered} with a normal), {mismatches} differ from the search of every triangle; " +
                                   $"{hinted} started from a hint, {hintMismatches} differ");
             Assert.That(hinted, Is.GreaterThan(1000));
             Assert.That(mismatches, Is.Zero);
