@@ -44,15 +44,12 @@ namespace ExpressionBasis.Cli
                 ("re-tessellated, 4x vertices", subdivided, sub.Triangles),
             })
             {
-                var cpu = Process.GetCurrentProcess().TotalProcessorTime;
-                var clock = Stopwatch.StartNew();
-                var c = MeshCorrespondence.Compute(face.Positions, face.Triangles, positions, triangles, markers, "landmarks");
-                double correspondence = clock.Elapsed.TotalSeconds;
-                double processor = (Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalSeconds;
+                var (c, correspondence, processor, walls) = Correspond(() => MeshCorrespondence.Compute(face.Positions, face.Triangles, positions, triangles, markers, "landmarks"));
                 var (seconds, result) = Transfer(face, shapes, positions, triangles, c);
                 var last = c.Rounds.Last();
                 output.WriteLine($"{label}: {positions.Length} vertices, {triangles.Length / 3} triangles; M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
                 output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {MachineLoad.Averages()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"    the fastest of {walls.Count} after a warm-up: {string.Join(", ", walls.Select(w => w.ToString("F3")))} s");
                 WriteRounds(c, output);
                 output.WriteLine($"  transfer through M {seconds:F3} s = {seconds / referenceSeconds:F2}x the same-topology transfer");
                 foreach (var kv in result.Timings) output.WriteLine($"    {kv.Key,-20}{kv.Value,8:F3}");
@@ -60,18 +57,41 @@ namespace ExpressionBasis.Cli
             }
             {
                 // The whole head (every piece; the 68 landmarks mark the face) onto the 4x target.
-                var cpu = Process.GetCurrentProcess().TotalProcessorTime;
-                var clock = Stopwatch.StartNew();
-                var c = MeshCorrespondence.Compute(full.Positions, full.Triangles, subdivided, sub.Triangles, markers, "landmarks");
-                double correspondence = clock.Elapsed.TotalSeconds;
-                double processor = (Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalSeconds;
+                var (c, correspondence, processor, walls) = Correspond(() => MeshCorrespondence.Compute(full.Positions, full.Triangles, subdivided, sub.Triangles, markers, "landmarks"));
                 var last = c.Rounds.Last();
                 output.WriteLine($"whole head ({full.VertexCount} vertices) onto re-tessellated, 4x vertices ({subdivided.Length}): M has {c.Map.Count} pairs ({c.PropagatedTriangles} propagated)");
                 output.WriteLine($"  correspondence {correspondence:F3} s wall, {processor:F3} s processor, load {MachineLoad.Averages()} ({c.Rounds.Count} rounds; fit distance mean {last.MeanDistance:E2}, max {last.MaxDistance:E2} x diagonal)");
+                output.WriteLine($"    the fastest of {walls.Count} after a warm-up: {string.Join(", ", walls.Select(w => w.ToString("F3")))} s");
                 WriteRounds(c, output);
             }
             output.WriteLine($"peak memory (working set): {Process.GetCurrentProcess().PeakWorkingSet64 / (1024.0 * 1024.0):F0} MiB");
             return 0;
+        }
+
+        const int CorrespondenceRuns = 3;
+        static bool _warm;
+
+        /// <summary>A correspondence timed as `bench --ict` times the job: one untimed run first (the
+        /// JIT's work, once per process), then the fastest of three, each run's wall kept (this 2-core
+        /// machine's speed varies from run to run); only one result held at a time.</summary>
+        static (MeshCorrespondence c, double wall, double processor, List<double> walls) Correspond(Func<MeshCorrespondence> compute)
+        {
+            if (!_warm) { compute(); _warm = true; }
+            MeshCorrespondence best = null;
+            double bestWall = double.MaxValue, bestProcessor = 0;
+            var walls = new List<double>();
+            for (int run = 0; run < CorrespondenceRuns; run++)
+            {
+                GC.Collect();
+                var cpu = Process.GetCurrentProcess().TotalProcessorTime;
+                var clock = Stopwatch.StartNew();
+                var c = compute();
+                double wall = clock.Elapsed.TotalSeconds;
+                double processor = (Process.GetCurrentProcess().TotalProcessorTime - cpu).TotalSeconds;
+                walls.Add(wall);
+                if (wall < bestWall) { best = c; bestWall = wall; bestProcessor = processor; }
+            }
+            return (best, bestWall, bestProcessor, walls);
         }
 
         /// <summary>The correspondence solver's rounds (the rest of the correspondence is building M).</summary>
