@@ -26,6 +26,7 @@ namespace ExpressionBasis.Cli
 
         public static int Main(string[] args)
         {
+            HeapCompactor.Start();
             using var cancel = new CancellationTokenSource();
             int signalled = 0;
             // The runtime's default for SIGINT/SIGTERM ends the process at once, leaving hidden
