@@ -11,9 +11,10 @@ namespace ExpressionBasis.Cli
     /// compaction, it has the collector compact the whole heap once, the large-object heap too
     /// (where the arrays of a big mesh live and, swept but never moved, leave holes that grow the
     /// heap). Why not the runtime's System.GC.ConserveMemory, as before: it made every job compact
-    /// as it went, and cost the 57-expression ICT job 0.44 s of its 1.31 s (fastest of three at
-    /// load 1.9-2.0: 1.31 s and 244 MiB with it, 0.88 s and 320 MiB without), whose peak is far
-    /// below any bound. The program only: Unity's editor has its own collector.
+    /// as it went, and cost the 57-expression ICT job, whose peak is far below any bound, a large
+    /// part of its time in `bench --ict` (fastest of three: 1.31 s and 244 MiB with it at load 3.2,
+    /// 0.87-0.88 s and 301-320 MiB without at load 1.4-1.9; 0.2-0.3 s in earlier sessions' runs
+    /// side by side). The program only: Unity's editor has its own collector.
     /// </summary>
     static class HeapCompactor
     {
