@@ -1,5 +1,4 @@
 using System.Collections.Generic;
-using System.Linq;
 using System.Threading.Tasks;
 using ExpressionBasis.Correspondence;
 using ExpressionBasis.Geometry;
@@ -58,7 +57,8 @@ namespace ExpressionBasis.Landmarks
                         normals.Add(posedNormals[within[k]]);
                         vertices.Add(within[k]);
                     }
-                    var hints = vertices.Select(v => lastTriangle.TryGetValue(v, out int t) ? t : -1).ToArray();
+                    var hints = new int[vertices.Count];
+                    for (int k = 0; k < hints.Length; k++) hints[k] = lastTriangle.TryGetValue(vertices[k], out int t) ? t : -1;
                     // Only the transform is kept (no residual after the last refit), and the landmarks already run side by side.
                     var icp = ScaledIcp.Run(points, normals, Bounds.Diagonal(points), target, transform, Rounds, finalResidual: false, parallel: false, hints: hints);
                     for (int k = 0; k < vertices.Count; k++) lastTriangle[vertices[k]] = hints[k];

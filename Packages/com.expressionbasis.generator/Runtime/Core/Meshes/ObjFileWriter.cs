@@ -266,11 +266,11 @@ namespace ExpressionBasis.Meshes
             buffer[at++] = (byte)'v';
             if (kind == 'n') buffer[at++] = (byte)'n';
             buffer[at++] = (byte)' ';
-            at = FormatNumber(buffer, at, v.X);
+            at = RoundTripNumber.Format(buffer, at, v.X);
             buffer[at++] = (byte)' ';
-            at = FormatNumber(buffer, at, v.Y);
+            at = RoundTripNumber.Format(buffer, at, v.Y);
             buffer[at++] = (byte)' ';
-            return FormatNumber(buffer, at, v.Z);
+            return RoundTripNumber.Format(buffer, at, v.Z);
         }
 
         static int AppendExtraAndNewline(ref byte[] buffer, int at, byte[] extra)
@@ -284,12 +284,5 @@ namespace ExpressionBasis.Meshes
             buffer[at++] = (byte)'\n';
             return at;
         }
-
-        /// <summary>
-        /// <see cref="MeshToString.AppendNumber"/>'s text as ASCII bytes (both are
-        /// <see cref="RoundTripNumber"/>): shortest round-trip, invariant culture, "-0" as "0".
-        /// At most 32 bytes.
-        /// </summary>
-        public static int FormatNumber(byte[] buffer, int at, double value) => RoundTripNumber.Format(buffer, at, value);
     }
 }

@@ -56,11 +56,10 @@ namespace ExpressionBasis.Solve
             _neighbours = new EdgeLists(neutral.Length, triangles);
         }
 
-        /// <summary>Why the searches start from a bound (<see cref="TriangleTree.BoundAbove"/>): a query's
-        /// radius is twice or four times the vertex's motion, centimetres around a lip, and a search
-        /// started there tested about 90 triangles before it came near (1.4 M of the ICT job's
-        /// 3.2 M in its check, half as many with the bounds; closure's check was a fifth of that job).</summary>
-        static double Above(double distance) => TriangleTree.BoundAbove(distance);
+        // The searches below start from a bound (TriangleTree.BoundAbove): a query's radius is twice
+        // or four times the vertex's motion, centimetres around a lip, and a search started there
+        // tested about 90 triangles before it came near (the ICT job's check: 3.2 M triangle tests,
+        // 1.6 M with the bounds; the check was a fifth of that job).
 
         /// <summary>The vertex's closest point on another piece in the neutral within
         /// <paramref name="radius"/>, searched once per vertex (with the largest radius asked so
@@ -75,7 +74,7 @@ namespace ExpressionBasis.Solve
                 for (int k = _neighbours.Start[v]; k < _neighbours.Start[v + 1]; k++)
                 {
                     var near = Volatile.Read(ref _nearest[_neighbours.Neighbour[k]]);
-                    if (near != null && near.Hit.Found) bound = Math.Min(bound, Above(near.Tree.DistanceTo(near.Hit.Triangle, _neutral[v])));
+                    if (near != null && near.Hit.Found) bound = Math.Min(bound, TriangleTree.BoundAbove(near.Tree.DistanceTo(near.Hit.Triangle, _neutral[v])));
                 }
                 var (hit, tree) = _before.Closest(_neutral[v], 2 * radius, _piece[v], bound);
                 known = new Known { Radius = 2 * radius, Hit = hit, Tree = tree };
@@ -110,9 +109,9 @@ namespace ExpressionBasis.Solve
                 // The triangle nearest in the neutral, where the shape has moved it, and the
                 // neighbours' nearest in the shape bound the search.
                 hits ??= new Dictionary<int, (TriangleTree, int)>();
-                double bound = Above(t0.DistanceTo(h0.Triangle, shape[v], shape));
+                double bound = TriangleTree.BoundAbove(t0.DistanceTo(h0.Triangle, shape[v], shape));
                 for (int k = _neighbours.Start[v]; k < _neighbours.Start[v + 1]; k++)
-                    if (hits.TryGetValue(_neighbours.Neighbour[k], out var near)) bound = Math.Min(bound, Above(near.tree.DistanceTo(near.triangle, shape[v])));
+                    if (hits.TryGetValue(_neighbours.Neighbour[k], out var near)) bound = Math.Min(bound, TriangleTree.BoundAbove(near.tree.DistanceTo(near.triangle, shape[v])));
                 var (h1, t1) = after.Closest(shape[v], radius, p, bound);
                 if (!h1.Found) continue;
                 hits[v] = (t1, h1.Triangle);

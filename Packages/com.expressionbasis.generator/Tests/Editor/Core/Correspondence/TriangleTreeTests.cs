@@ -60,7 +60,7 @@ namespace ExpressionBasis.Tests.Correspondence
                 {
                     int t = sliverStart + q % 6;
                     var mid = (positions[triangles[3 * t]] + positions[triangles[3 * t + 1]]) * 0.5;
-                    var near = mid + 1e-4 * diagonal * random.NextDouble() * RandomDirection(random);
+                    var near = mid + 1e-4 * diagonal * random.NextDouble() * RandomDirection.Next(random);
                     var hitNear = tree.Closest(near, Vec3.Zero);
                     double bestNear = double.PositiveInfinity;
                     for (int u = 0; u < m; u++)
@@ -74,9 +74,9 @@ namespace ExpressionBasis.Tests.Correspondence
                 }
                 // Half the queries near the surface (a vertex moved a little), half anywhere in the box.
                 var query = q % 2 == 0
-                    ? positions[random.Next(positions.Length)] + 0.02 * diagonal * RandomDirection(random)
+                    ? positions[random.Next(positions.Length)] + 0.02 * diagonal * RandomDirection.Next(random)
                     : lo + diagonal * new Vec3(random.NextDouble(), random.NextDouble(), random.NextDouble()) * 0.6;
-                var normal = q % 5 == 0 ? Vec3.Zero : RandomDirection(random) * (q % 7 == 0 ? 1e-3 : 1);
+                var normal = q % 5 == 0 ? Vec3.Zero : RandomDirection.Next(random) * (q % 7 == 0 ? 1e-3 : 1);
                 double maxDistance = q % 3 == 0 ? 0.05 * diagonal : double.PositiveInfinity;
                 bool byPiece = q % 4 == 0;
                 var hit = tree.Closest(query, normal, maxDistance, byPiece ? trianglePiece : null, byPiece ? allowed : null);
@@ -96,7 +96,7 @@ namespace ExpressionBasis.Tests.Correspondence
                 if (!same) mismatches++;
                 if (!byPiece && double.IsPositiveInfinity(maxDistance))
                 {
-                    int hint = q % 3 == 1 ? tree.Closest(query + 0.01 * diagonal * RandomDirection(random), normal).Triangle : random.Next(-1, m);
+                    int hint = q % 3 == 1 ? tree.Closest(query + 0.01 * diagonal * RandomDirection.Next(random), normal).Triangle : random.Next(-1, m);
                     var started = tree.Closest(query, normal, hint);
                     hinted++;
                     if (!(started.Found == (bestTriangle >= 0) && (!started.Found || Math.Abs(started.Distance - best) <= 1e-12 * diagonal))) hintMismatches++;
@@ -155,7 +155,7 @@ namespace ExpressionBasis.Tests.Correspondence
                 int t = random.Next(m);
                 var a = positions[triangles[3 * t]];
                 var b = positions[triangles[3 * t + 1]];
-                var query = q % 3 == 0 ? a : q % 3 == 1 ? 0.5 * (a + b) : a + 0.01 * diagonal * RandomDirection(random);
+                var query = q % 3 == 0 ? a : q % 3 == 1 ? 0.5 * (a + b) : a + 0.01 * diagonal * RandomDirection.Next(random);
                 double radius = q % 2 == 0 ? double.PositiveInfinity : 0.03 * diagonal;
                 var plain = tree.Closest(query, Vec3.Zero, radius);
                 // Bounds from the answer itself, from a triangle sharing its corner, and from any triangle.
@@ -176,15 +176,6 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(ties, Is.GreaterThan(500), "the queries at vertices and edges have exact ties");
             Assert.That(bounded, Is.GreaterThan(3000));
             Assert.That(differ, Is.Zero);
-        }
-
-        static Vec3 RandomDirection(Random random)
-        {
-            while (true)
-            {
-                var v = new Vec3(2 * random.NextDouble() - 1, 2 * random.NextDouble() - 1, 2 * random.NextDouble() - 1);
-                if (v.LengthSquared > 1e-6 && v.LengthSquared <= 1) return v.Normalized();
-            }
         }
     }
 }

@@ -29,8 +29,8 @@ namespace ExpressionBasis.Tests.Correspondence
             for (int q = 0; q < 6000; q++)
             {
                 var query = positions[random.Next(positions.Length)];
-                if (q % 10 != 0) query += 0.01 * diagonal * random.NextDouble() * RandomDirection(random); // q % 10 == 0: on the surface
-                var normal = q % 6 == 0 ? Vec3.Zero : RandomDirection(random);
+                if (q % 10 != 0) query += 0.01 * diagonal * random.NextDouble() * RandomDirection.Next(random); // q % 10 == 0: on the surface
+                var normal = q % 6 == 0 ? Vec3.Zero : RandomDirection.Next(random);
                 double maxDistance = q % 4 == 0 ? 0.02 * diagonal : double.PositiveInfinity;
                 bool byPiece = q % 5 < 2;
                 int[] piece = byPiece ? trianglePiece : null;
@@ -38,7 +38,7 @@ namespace ExpressionBasis.Tests.Correspondence
                 // The last round's triangle: this query's own nearest a little way off, or any.
                 int before = q % 7 == 0 ? -1
                     : q % 3 == 0 ? random.Next(m)
-                    : tree.Closest(query + 0.003 * diagonal * RandomDirection(random), normal, double.PositiveInfinity, piece, allow).Triangle;
+                    : tree.Closest(query + 0.003 * diagonal * RandomDirection.Next(random), normal, double.PositiveInfinity, piece, allow).Triangle;
                 double bound = CorrespondenceSolver.WarmBound(before, query, normal, maxDistance, tree, piece, allow);
                 Assert.That(bound, Is.LessThanOrEqualTo(maxDistance));
                 if (bound < maxDistance) bounded++;
@@ -54,15 +54,6 @@ namespace ExpressionBasis.Tests.Correspondence
             }
             // Most searches are bounded (or the test would compare the full search with itself).
             Assert.That(bounded, Is.GreaterThan(3000), $"{bounded} of 6000 searches bounded");
-        }
-
-        static Vec3 RandomDirection(Random random)
-        {
-            while (true)
-            {
-                var v = new Vec3(2 * random.NextDouble() - 1, 2 * random.NextDouble() - 1, 2 * random.NextDouble() - 1);
-                if (v.LengthSquared > 1e-6 && v.LengthSquared <= 1) return v.Normalized();
-            }
         }
     }
 }

@@ -40,7 +40,7 @@ namespace ExpressionBasis.Tests.Meshes
             var buffer = new byte[64];
             foreach (var v in values)
             {
-                int n = ObjFileWriter.FormatNumber(buffer, 3, v) - 3;
+                int n = RoundTripNumber.Format(buffer, 3, v) - 3;
                 var text = Encoding.ASCII.GetString(buffer, 3, n);
                 var reference = new StringBuilder();
                 MeshToString.AppendNumber(reference, v, new char[64]);
