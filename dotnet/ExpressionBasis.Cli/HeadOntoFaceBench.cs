@@ -71,7 +71,7 @@ namespace ExpressionBasis.Cli
             for (int k = 0; k < configurations.Length; k++)
             {
                 output.WriteLine($"{configurations[k].Item1,-9} transfer {bestSeconds[k]:F3} s = {bestSeconds[k] / bestSeconds[0]:F2}x the transfer without closure and locality " +
-                                 $"(processor time {bestCpu[k]:F3} s = {bestCpu[k] / bestCpu[0]:F2}x)");
+                                 $"(processor time {bestCpu[k]:F3} s = {bestCpu[k] / bestCpu[0]:F2}x); outputs {Fingerprint(best[k].Shapes):X16}");
                 foreach (var kv in best[k].Timings) output.WriteLine($"    {kv.Key,-22}{kv.Value,8:F3}");
                 if (best[k].Closure != null)
                 {
@@ -83,5 +83,16 @@ namespace ExpressionBasis.Cli
         }
 
         const int Rounds = 9;
+
+        /// <summary>FNV-1a over every output coordinate's bits: a change meant to be exact (a faster
+        /// search, a shared loop) must leave each configuration's fingerprint as it was.</summary>
+        static ulong Fingerprint(Vec3[][] shapes)
+        {
+            ulong h = 14695981039346656037UL;
+            void Add(double x) { h = unchecked((h ^ (ulong)BitConverter.DoubleToInt64Bits(x)) * 1099511628211UL); }
+            foreach (var shape in shapes)
+                foreach (var p in shape) { Add(p.X); Add(p.Y); Add(p.Z); }
+            return h;
+        }
     }
 }
