@@ -29,10 +29,18 @@ namespace ExpressionBasis.Correspondence
         /// whose provisional markers are not yet trusted); then <see cref="RestWeight"/> must be
         /// above 0 so that the first round is well posed.</summary>
         public bool HoldMarkers { get; set; } = true;
+        /// <summary>Pairs held at their target vertices even with <see cref="HoldMarkers"/> off: the
+        /// few a user clicked, in the marker suggestion's fit, whose other markers are provisional.</summary>
+        public MarkerSet AlsoHeld { get; set; }
         /// <summary>Each fitted vertex is pulled towards its aligned position with this weight (in
         /// mean target edge lengths, as the closest-point weights) in every round: 0 (the default)
         /// for none. With rising closest-point weights it makes the fit stiff at first and softer later.</summary>
         public double RestWeight { get; set; }
+        /// <summary>Measure each round's distance to the target (a closest-point query per fitted
+        /// vertex, as many as the round's own): on by default, for the report and the map file. Off
+        /// for a fit whose rounds nobody reads (the marker suggestion's short re-pose fits): then
+        /// <see cref="CorrespondenceRound.MeanDistance"/> and <see cref="CorrespondenceRound.MaxDistance"/> are NaN.</summary>
+        public bool MeasureDistances { get; set; } = true;
     }
 
     /// <summary>The figures of one round, for progress and the report.</summary>

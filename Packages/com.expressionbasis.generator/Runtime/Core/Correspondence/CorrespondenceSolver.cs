@@ -66,8 +66,11 @@ namespace ExpressionBasis.Correspondence
             var isFixed = new bool[unknowns];
             for (int v = 0; v < n; v++)
                 if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched or left out: where aligned
+            bool anyHeld = false;
             if (options.HoldMarkers)
-                foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; }
+                foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
+            if (options.AlsoHeld != null)
+                foreach (var p in options.AlsoHeld.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
             var column = new int[unknowns];
             int size = 0;
             for (int u = 0; u < unknowns; u++) column[u] = isFixed[u] ? -1 : size++;
@@ -106,7 +109,7 @@ namespace ExpressionBasis.Correspondence
             // The first round has no closest points. With no marker held, its minimiser is the aligned
             // source itself (every gradient the identity, every vertex at rest: each energy zero), which
             // `deformed` already is, so it is skipped: a whole factorisation and solve saved.
-            var weights = (options.HoldMarkers ? new[] { 0.0 } : new double[0]).Concat(options.ClosestPointWeights).ToArray();
+            var weights = (anyHeld ? new[] { 0.0 } : new double[0]).Concat(options.ClosestPointWeights).ToArray();
             double maxDistance = options.MaxDistance * targetDiagonal;
             // Each vertex's closest target triangle in the last round that had closest points: a
             // bound for its search in the next (WarmBound).
@@ -275,6 +278,15 @@ namespace ExpressionBasis.Correspondence
             // the search (the nearest point is the same, found with fewer boxes opened); the
             // margin covers rounding.
             var distance = new double[n];
+            if (!o.MeasureDistances)
+            {
+                for (int v = 0; v < n; v++) if (hasClosest[v]) close += (x[v] - closest[v]).LengthSquared;
+                return new CorrespondenceRound
+                {
+                    ClosestPointWeight = wc, Smoothness = o.SmoothnessWeight * smooth, Identity = o.IdentityWeight * identity,
+                    ClosestPoint = w * close, MeanDistance = double.NaN, MaxDistance = double.NaN,
+                };
+            }
             Parallel.For(0, n, parallel, v =>
             {
                 distance[v] = -1;

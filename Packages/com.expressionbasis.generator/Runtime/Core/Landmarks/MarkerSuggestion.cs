@@ -43,7 +43,7 @@ namespace ExpressionBasis.Landmarks
     /// Suggests every landmark's target vertex: the pose (found, <see cref="PoseSearch"/>, or set
     /// by a few clicked pairs), a non-rigid fit of the template onto the target (the
     /// correspondence solve with the landmarks' provisional targets only aligning and matching
-    /// pieces, not held: a light pull towards the posed template (<see cref="CorrespondenceOptions.RestWeight"/>) for the first round,
+    /// pieces, not held, save the pairs a user clicked, which are: a light pull towards the posed template (<see cref="CorrespondenceOptions.RestWeight"/>) for the first round,
     /// softer as the closest-point weights rise) — first short ones whose similarity to the
     /// template is the next one's pose (<see cref="RePoseWeights"/>) — then each landmark placed by
     /// its own neighbourhood's registration (<see cref="LandmarkNeighbourhoodFit"/>) and its vertex
@@ -100,7 +100,7 @@ namespace ExpressionBasis.Landmarks
             // Short fits first, each one's similarity to the template the next one's pose (see RePoseWeights).
             for (int pass = 0; pass < RePosePasses; pass++)
             {
-                var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, cancel);
+                var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, clicked, false, cancel); // its rounds are not reported: not measured
                 var inFirst = VerticesIn(source.Length, sourceTriangles, first.Use);
                 var fitVertices = Enumerable.Range(0, source.Length).Where(v => inFirst[v]).ToList();
                 if (fitVertices.Count < 4) break;
@@ -110,7 +110,7 @@ namespace ExpressionBasis.Landmarks
                 result.RePose = repose;
             }
             Phase("re-pose fits");
-            var full = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, ClosestPointWeights, cancel);
+            var full = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, ClosestPointWeights, clicked, true, cancel);
             var fit = full.Result;
             var pieces = full.Pieces;
             result.Fitted = fit.Deformed;
@@ -149,13 +149,20 @@ namespace ExpressionBasis.Landmarks
         }
 
         static FitRun Fit(Vec3[] source, Vec3[] posed, int[] sourceTriangles, LandmarkSet landmarks,
-            Vec3[] target, int[] targetTriangles, TriangleTree tree, LandmarkTargets finder, double[] weights, CancellationToken cancel)
+            Vec3[] target, int[] targetTriangles, TriangleTree tree, LandmarkTargets finder, double[] weights, MarkerSet clicked, bool measure, CancellationToken cancel)
         {
             var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
-            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));
+            var byClick = new Dictionary<int, MarkerPair>();
+            if (clicked != null) foreach (var p in clicked.Pairs) byClick[p.Source] = p;
+            var provisional = new MarkerSet(landmarks.Landmarks.Select(l => byClick.TryGetValue(l.Vertex, out var click)
+                ? new MarkerPair(l.Vertex, click.Target, l.Name)
+                : new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));
             var pieces = new TargetPieceVote(source.Length, sourceTriangles, target.Length, targetTriangles, provisional);
             var options = FitOptions();
             options.ClosestPointWeights = weights;
+            options.MeasureDistances = measure;
+            // What the user clicked is trusted: held where it was put (the provisional ones only align and match pieces).
+            if (clicked != null && clicked.Pairs.Count > 0) options.AlsoHeld = clicked;
             var use = MeshCorrespondence.MarkedTriangles(posed, sourceTriangles, provisional);
             var near = FitRegion.NearTarget(posed, sourceTriangles, tree, options.MaxDistance * Bounds.Diagonal(target));
             for (int t = 0; t < use.Length; t++) use[t] &= near[t];

@@ -57,17 +57,19 @@ namespace ExpressionBasis.Tests.Correspondence
 
         /// <summary>The identity mix's transfer bound is not met yet: 1.27× the true landmarks' error
         /// with no clicks (0.270% vs 0.213%; 1.32-1.35× where the neighbourhoods are sampled more thinly),
-        /// 1.7× with five. It was 3.1× and 2.7-3×. Causes measured: the surface ICP's scale is 2.2% above the
+        /// 1.34× with five (1.68× before the clicked pairs were held in the fit). It was 3.1× and 2.7-3×. Causes measured: the surface ICP's scale is 2.2% above the
         /// similarity of the true landmarks on this identity and a fit keeps its pose's size along the
         /// surface (jaw line and brows about one target edge outwards), now undone by two re-poses
         /// from short fits (<see cref="MarkerSuggestion.RePoseWeights"/>: the jaw line and brows land on
         /// the true vertices); and the fit keeps the template's proportions inside the face (eyes and
         /// mouth about a target edge too wide), now mostly undone by each landmark's coarse-to-fine
         /// neighbourhood registration (<see cref="LandmarkNeighbourhoodFit"/>). What is left: the mouth
-        /// corners and inner upper lip (0.35-0.38% of the diagonal, one edge); with five clicks also
-        /// the outer lower lip (0.66%). Its marker bounds are checked by
+        /// corners and inner upper lip (0.35-0.38% of the diagonal, one edge). Replacing one suggested
+        /// marker at a time by its true vertex: the inner upper lip alone gives 1.20×, either inner
+        /// corner 1.20-1.23×, an outer corner alone 1.37× (worse: the corners no longer agree), all
+        /// five mouth markers 1.01×. Its marker bounds are checked by
         /// <see cref="WithNoClicks"/>(\"identity\", false).</summary>
-        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.27× (no clicks) and 1.7× (five clicks) the true landmarks' error, above the 1.25× bound";
+        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.27× (no clicks) and 1.34× (five clicks) the true landmarks' error, above the 1.25× bound";
 
         [TestCase("face", true)]
         [TestCase("identity", false)]

@@ -71,6 +71,9 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(s.Pose.Transform.Scale, Is.EqualTo(0.01).Within(1e-6));
             Assert.That(s.Markers.Count(m => m.Clicked), Is.EqualTo(3));
             Assert.That(s.Markers[20].Target, Is.EqualTo(truth.Pairs[20].Target));
+            // Held in the fit, not only kept: the fitted template passes through each clicked target vertex.
+            foreach (var p in clicked.Pairs)
+                Assert.That((s.Fitted[p.Source] - target[p.Target]).Length, Is.LessThan(1e-12 * Geometry.Bounds.Diagonal(target)), $"clicked pair {p.Source}");
         }
     }
 }
