@@ -34,7 +34,7 @@ namespace ExpressionBasis.Unity.EditorTools
 
         /// <summary>Part of every key: raise it when the correspondence's algorithm changes, so that
         /// maps made by an older package are not reused.</summary>
-        const string KeyVersion = "expression-basis-map-cache 2"; // 2: unmarked pieces left out, coverage rings
+        const string KeyVersion = "expression-basis-map-cache 3"; // 2: unmarked pieces left out, coverage rings; 3: unsure suggested markers not held
 
         public string Folder { get; }
 
@@ -76,6 +76,8 @@ namespace ExpressionBasis.Unity.EditorTools
                     w.Write(options.ClosestPointWeights?.Length ?? -1);
                     w.Write(options.Align);
                     w.Write(options.CoverageRings);
+                    w.Write(options.HoldMarkers);
+                    w.Write(options.MinHeldConfidence); // which suggested markers are held (their confidences are in the markers' JSON)
                 }
                 stream.Position = 0;
                 var hash = sha.ComputeHash(stream);

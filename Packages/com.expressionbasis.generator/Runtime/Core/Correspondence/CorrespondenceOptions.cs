@@ -29,6 +29,14 @@ namespace ExpressionBasis.Correspondence
         /// whose provisional markers are not yet trusted); then <see cref="RestWeight"/> must be
         /// above 0 so that the first round is well posed.</summary>
         public bool HoldMarkers { get; set; } = true;
+        /// <summary>With <see cref="HoldMarkers"/>: a marker whose confidence is below this (a suggested
+        /// one, <c>suggest-markers</c>, that the tool was unsure of: its target vertex as likely on
+        /// the other lip or a vertex along) is not held; it still aligns and matches pieces. A marker
+        /// with no confidence (placed or moved by a person) is always held; 0 holds every marker.</summary>
+        public double MinHeldConfidence { get; set; } = 0.35;
+
+        /// <summary>Whether the fit holds <paramref name="pair"/> at its target vertex (<see cref="HoldMarkers"/>, <see cref="MinHeldConfidence"/>).</summary>
+        public bool Holds(MarkerPair pair) => HoldMarkers && !(pair.Confidence < MinHeldConfidence);
         /// <summary>Pairs held at their target vertices even with <see cref="HoldMarkers"/> off: the
         /// few a user clicked, in the marker suggestion's fit, whose other markers are provisional.</summary>
         public MarkerSet AlsoHeld { get; set; }

@@ -67,8 +67,8 @@ namespace ExpressionBasis.Correspondence
             for (int v = 0; v < n; v++)
                 if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched or left out: where aligned
             bool anyHeld = false;
-            if (options.HoldMarkers)
-                foreach (var p in markers.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
+            foreach (var p in markers.Pairs)
+                if (options.Holds(p)) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
             if (options.AlsoHeld != null)
                 foreach (var p in options.AlsoHeld.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
             var column = new int[unknowns];

@@ -40,6 +40,14 @@ namespace ExpressionBasis.Pipeline
             int rounds = 1 + (options.ClosestPointWeights?.Length ?? 0), done = 0;
             string start = $"correspondence from {markers.Pairs.Count} markers: deforming the source onto the target";
             log.WriteLine(start);
+            var unsure = new System.Collections.Generic.List<string>();
+            if (options.HoldMarkers)
+                for (int i = 0; i < markers.Pairs.Count; i++)
+                    if (!options.Holds(markers.Pairs[i]))
+                        unsure.Add(FormattableString.Invariant($"{i + 1}{(markers.Pairs[i].Name != null ? $" \"{markers.Pairs[i].Name}\"" : "")} ({markers.Pairs[i].Confidence:0.00})"));
+            if (unsure.Count > 0)
+                log.WriteLine(FormattableString.Invariant(
+                    $"  {unsure.Count} suggested markers with confidence below {options.MinHeldConfidence:0.00} are not held (they align the meshes and match pieces; the surface fit places them): {string.Join(", ", unsure)}. To hold one, check it and remove its confidence (or move it in Unity's marker tool)"));
             progress?.Invoke(start, 0);
             return MeshCorrespondence.Compute(source, sourceTriangles, target, targetTriangles, markers, markersName, options, round =>
             {

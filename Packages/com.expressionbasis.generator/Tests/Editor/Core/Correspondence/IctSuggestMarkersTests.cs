@@ -34,7 +34,7 @@ namespace ExpressionBasis.Tests.Correspondence
             return (sorted[sorted.Count / 2], sorted.Last());
         }
 
-        static void CheckBounds(SuggestCase c, SuggestionResult s, bool transfer = true)
+        static void CheckBounds(SuggestCase c, SuggestionResult s)
         {
             TestContext.WriteLine($"{c.Name}: pose {s.Pose.Source}, residual {s.Pose.Residual:E2}, lead {s.Pose.Lead:F1}, ambiguous {s.Pose.Ambiguous}; " +
                                   string.Join(", ", s.Phases.Select(p => $"{p.Key} {p.Value:F2} s")));
@@ -45,7 +45,6 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(median, Is.LessThan(MedianBound), "median");
             Assert.That(worst, Is.LessThan(WorstBound), "worst");
 
-            if (!transfer) return;
             double truth;
             lock (TrueError)
                 if (!TrueError.TryGetValue(c.Name, out truth)) TrueError[c.Name] = truth = c.TransferError(c.TrueMarkers, out _);
@@ -55,40 +54,25 @@ namespace ExpressionBasis.Tests.Correspondence
             Assert.That(ours, Is.LessThan(TransferRatioBound * truth), "transfer through the suggested markers");
         }
 
-        /// <summary>The identity mix's transfer bound is not met yet: 1.27× the true landmarks' error
-        /// with no clicks (0.270% vs 0.213%; 1.32-1.35× where the neighbourhoods are sampled more thinly),
-        /// 1.34× with five (1.68× before the clicked pairs were held in the fit). It was 3.1× and 2.7-3×. Causes measured: the surface ICP's scale is 2.2% above the
-        /// similarity of the true landmarks on this identity and a fit keeps its pose's size along the
-        /// surface (jaw line and brows about one target edge outwards), now undone by two re-poses
-        /// from short fits (<see cref="MarkerSuggestion.RePoseWeights"/>: the jaw line and brows land on
-        /// the true vertices); and the fit keeps the template's proportions inside the face (eyes and
-        /// mouth about a target edge too wide), now mostly undone by each landmark's coarse-to-fine
-        /// neighbourhood registration (<see cref="LandmarkNeighbourhoodFit"/>). What is left: the mouth
-        /// corners and inner upper lip (0.35-0.38% of the diagonal, one edge). Replacing one suggested
-        /// marker at a time by its true vertex: the inner upper lip alone gives 1.20×, either inner
-        /// corner 1.20-1.23×, an outer corner alone 1.37× (worse: the corners no longer agree), all
-        /// five mouth markers 1.01×. Its marker bounds are checked by
-        /// <see cref="WithNoClicks"/>(\"identity\", false).</summary>
-        const string IdentityTransferGap = "issue 9: the identity mix's transfer through suggested markers is 1.27× (no clicks) and 1.34× (five clicks) the true landmarks' error, above the 1.25× bound";
-
-        [TestCase("face", true)]
-        [TestCase("identity", false)]
-        [TestCase("identity", true, Ignore = IdentityTransferGap)]
-        [TestCase("head", true)]
-        public void WithNoClicks(string name, bool transfer)
+        /// <summary>The identity mix meets the transfer bound because its unsure suggestions (the inner
+        /// mouth corners, confidence 0.03-0.06) are not held (<see cref="CorrespondenceOptions.MinHeldConfidence"/>):
+        /// held, they gave 1.27× with no clicks and 1.34× with five.</summary>
+        [TestCase("face")]
+        [TestCase("identity")]
+        [TestCase("head")]
+        public void WithNoClicks(string name)
         {
             var c = SuggestCase.Get(name);
             var s = MarkerSuggestion.Run(c.Source.Positions, c.Source.Triangles, c.Landmarks, c.Target, c.TargetTriangles);
             Assert.That(s.Pose.Ambiguous, Is.False);
             Assert.That(s.Pose.Lead, Is.GreaterThan(PoseSearch.TieMargin));
-            CheckBounds(c, s, transfer);
+            CheckBounds(c, s);
         }
 
-        [TestCase("face", true)]
-        [TestCase("identity", false)]
-        [TestCase("identity", true, Ignore = IdentityTransferGap)]
-        [TestCase("head", true)]
-        public void WithFiveClickedPairs(string name, bool transfer)
+        [TestCase("face")]
+        [TestCase("identity")]
+        [TestCase("head")]
+        public void WithFiveClickedPairs(string name)
         {
             var c = SuggestCase.Get(name);
             var index = Clicks.Select(n => c.Landmarks.Landmarks.FindIndex(l => l.Name == n)).ToList();
@@ -97,7 +81,7 @@ namespace ExpressionBasis.Tests.Correspondence
             var s = MarkerSuggestion.Run(c.Source.Positions, c.Source.Triangles, c.Landmarks, c.Target, c.TargetTriangles, clicked);
             Assert.That(s.Pose.Source, Is.EqualTo("clicked"));
             Assert.That(s.Markers.Where(m => m.Clicked).Select(m => m.Name), Is.EquivalentTo(Clicks), "the clicked pairs are kept as given");
-            CheckBounds(c, s, transfer);
+            CheckBounds(c, s);
         }
 
         /// <summary>The re-tessellated face in each of the 24 axis-aligned orientations (and metres, moved): the pose search finds it.</summary>
