@@ -116,6 +116,7 @@ namespace ExpressionBasis.Correspondence
             TriangleTree builtSourceTree = null, refittedSourceTree = null;
             var previousTriangle = new int[n];
             for (int v = 0; v < n; v++) previousTriangle[v] = -1;
+            CholeskyFactor lastFactor = null; // its arrays serve the next round's
             foreach (var wc in weights)
             {
                 cancel.ThrowIfCancellationRequested();
@@ -169,7 +170,12 @@ namespace ExpressionBasis.Correspondence
                 if (options.RestWeight > 0) AddRest(a, diagonal, rx, ry, rz, column, aligned, options.RestWeight / (edge * edge));
                 double closestSeconds = clock.Elapsed.TotalSeconds;
                 CholeskyFactor factor;
-                try { factor = new CholeskyFactor(symbolic, a); }
+                var previous = lastFactor;
+                lastFactor = null;
+                // By supernodes: each round's factorisation was most of the round (about 3x faster on the
+                // ICT head's fit, 37,205 unknowns, than the up-looking one on two cores). The fit need not
+                // match another thread count's to the bit, as the transfer's outputs must.
+                try { factor = lastFactor = new CholeskyFactor(symbolic, a, bySupernodes: true, replaces: previous); }
                 catch (NotPositiveDefiniteException e)
                 {
                     throw new InvalidOperationException("the correspondence system is singular: a piece of the source has no marker (" + e.Message + ")", e);

@@ -23,8 +23,8 @@ namespace ExpressionBasis.Solve
     public sealed class CholeskyFactor
     {
         readonly CholeskySymbolic _symbolic;
-        readonly int[] _rows;     // row index of each entry of L, by column, diagonal first
-        readonly double[] _values;
+        int[] _rows;     // row index of each entry of L, by column, diagonal first (null once replaced)
+        double[] _values;
 
         public CholeskySymbolic Symbolic => _symbolic;
         public int Size => _symbolic.Size;
@@ -34,7 +34,15 @@ namespace ExpressionBasis.Solve
         /// <summary>Factors <paramref name="upper"/>, whose pattern must be the one
         /// <paramref name="symbolic"/> was made from; throws <see cref="NotPositiveDefiniteException"/>
         /// when a pivot is not positive.</summary>
-        public CholeskyFactor(CholeskySymbolic symbolic, CompressedColumnStorage<double> upper, int maxThreads = 0)
+        /// <param name="bySupernodes">False (the default): up-looking, row by row, the same L to the last
+        /// bit whatever the thread count (the transfer's outputs are byte-identical from run to run and
+        /// machine to machine). True: by supernodes (<see cref="SupernodalCholesky"/>), one thread, several
+        /// times faster where the fill forms large dense blocks (the correspondence's fits); L agrees
+        /// to rounding.</param>
+        /// <param name="replaces">A factor of the same analysis that is no longer needed (the last round's):
+        /// its arrays are reused for this one, and it must not be used again.</param>
+        public CholeskyFactor(CholeskySymbolic symbolic, CompressedColumnStorage<double> upper, int maxThreads = 0, bool bySupernodes = false,
+                              CholeskyFactor replaces = null)
         {
             _symbolic = symbolic ?? throw new ArgumentNullException(nameof(symbolic));
             if (upper == null) throw new ArgumentNullException(nameof(upper));
@@ -42,9 +50,39 @@ namespace ExpressionBasis.Solve
                 throw new ArgumentException("the matrix's pattern is not the analysed one", nameof(upper));
             int n = symbolic.Size;
             var lp = symbolic.LColumns;
-            _rows = new int[lp[n]];
-            _values = new double[lp[n]];
-            Factorize(upper.Values, maxThreads > 0 ? maxThreads : Environment.ProcessorCount);
+            if (replaces != null && replaces._symbolic == symbolic && replaces._rows != null)
+            {
+                _rows = replaces._rows;
+                _values = replaces._values;
+                replaces._rows = null; // a stale factor fails at once rather than solving with another's values
+                replaces._values = null;
+            }
+            else
+            {
+                _rows = new int[lp[n]];
+                _values = new double[lp[n]];
+            }
+            if (bySupernodes) FactorizeBySupernodes(upper.Values);
+            else Factorize(upper.Values, maxThreads > 0 ? maxThreads : Environment.ProcessorCount);
+        }
+
+        /// <summary>Copies of L's entries as stored (column by column, diagonal first; positions from the
+        /// symbolic analysis' column counts): to compare two factorizations entry by entry.</summary>
+        public void CopyEntries(out int[] rows, out double[] values)
+        {
+            rows = (int[])_rows.Clone();
+            values = (double[])_values.Clone();
+        }
+
+        void FactorizeBySupernodes(double[] aValues)
+        {
+            var s = _symbolic;
+            var cx = new double[s.CRows.Length];
+            var entry = s.CEntryOfA;
+            for (int p = 0; p < entry.Length; p++)
+                if (entry[p] >= 0) cx[entry[p]] = aValues[p];
+            int failed = SupernodalCholesky.Factor(s, s.Supernodes(), cx, _rows, _values);
+            if (failed >= 0) throw new NotPositiveDefiniteException(failed);
         }
 
         void Factorize(double[] aValues, int threads)

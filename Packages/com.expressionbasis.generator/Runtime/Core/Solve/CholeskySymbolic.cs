@@ -35,6 +35,23 @@ namespace ExpressionBasis.Solve
         int _scheduleThreads;
         readonly object _scheduleLock = new object();
 
+        CholeskySupernodes _supernodes;
+
+        /// <summary>L's supernodes (for <see cref="SupernodalCholesky"/>), worked out on first use and kept.</summary>
+        internal CholeskySupernodes Supernodes()
+        {
+            lock (_scheduleLock) return _supernodes ??= new CholeskySupernodes(this);
+        }
+
+        /// <summary>How many supernodes L has, and the widest one's columns (<see cref="CholeskySupernodes"/>).</summary>
+        public (int count, int widest) SupernodeSizes()
+        {
+            var sn = Supernodes();
+            int widest = 0;
+            for (int t = 0; t < sn.Count; t++) widest = Math.Max(widest, sn.First[t + 1] - sn.First[t]);
+            return (sn.Count, widest);
+        }
+
         /// <summary>The rows' split among <paramref name="threads"/> workers, worked out once per thread count.</summary>
         internal CholeskySchedule Schedule(int threads)
         {

@@ -154,6 +154,50 @@ namespace ExpressionBasis.Tests.Transfer
             for (int i = 0; i < 300; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(1e-12 * expected.Max(Math.Abs)), $"row {i}");
         }
 
+        /// <summary>The factorization by supernodes gives the up-looking one's L to rounding, entry by
+        /// entry in the same places, on a grid (bushy tree, large supernodes at the top) and on the
+        /// random matrix (small ones), and solves the system.</summary>
+        [TestCase(60, true)]
+        [TestCase(700, false)]
+        public void BySupernodesTheSameFactorToRounding(int size, bool grid)
+        {
+            var a = grid ? RandomGrid(size, 4) : RandomSpd(size, 9);
+            var symbolic = new CholeskySymbolic(a);
+            var (supernodes, widest) = symbolic.SupernodeSizes();
+            TestContext.WriteLine($"{symbolic.Size} columns, {supernodes} supernodes, the widest {widest} columns");
+            if (grid) Assert.That(widest, Is.GreaterThan(16), "a grid's top separators are dense blocks");
+            var rows = new CholeskyFactor(symbolic, a);
+            var blocks = new CholeskyFactor(symbolic, a, bySupernodes: true);
+            rows.CopyEntries(out var r1, out var v1);
+            blocks.CopyEntries(out var r2, out var v2);
+            Assert.That(r2, Is.EqualTo(r1), "the same pattern, column by column");
+            double largest = v1.Max(Math.Abs);
+            for (int p = 0; p < v1.Length; p++) Assert.That(v2[p], Is.EqualTo(v1[p]).Within(1e-12 * largest), $"entry {p}");
+            int n = symbolic.Size;
+            var rhs = Enumerable.Range(0, n).Select(i => Math.Cos(0.3 * i)).ToArray();
+            var block = new double[n];
+            blocks.Gather(rhs, block, 0, 1);
+            blocks.SolveBlock(block, 1);
+            var x = new double[n];
+            blocks.Scatter(block, 0, 1, x);
+            var expected = new double[n];
+            SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
+            for (int i = 0; i < n; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(1e-11 * expected.Max(Math.Abs)), $"against CSparse, row {i}");
+        }
+
+        [Test]
+        public void BySupernodesAnIndefiniteMatrixIsRefusedAtTheSameColumn()
+        {
+            var a = RandomGrid(30, 5);
+            var symbolic = new CholeskySymbolic(a);
+            for (int p = a.ColumnPointers[400]; p < a.ColumnPointers[401]; p++)
+                if (a.RowIndices[p] == 400) a.Values[p] = -1;
+            var byRows = Assert.Throws<NotPositiveDefiniteException>(() => new CholeskyFactor(symbolic, a));
+            var bySupernodes = Assert.Throws<NotPositiveDefiniteException>(() => new CholeskyFactor(symbolic, a, bySupernodes: true));
+            Assert.That(bySupernodes.Column, Is.EqualTo(byRows.Column));
+            Assert.That(bySupernodes.Message, Does.Contain("not positive definite"));
+        }
+
         [Test]
         public void IndefiniteMatrixIsRefusedWithAMessage()
         {

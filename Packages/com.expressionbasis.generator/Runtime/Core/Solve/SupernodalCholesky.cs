@@ -1,0 +1,183 @@
+using System;
+using System.Numerics;
+
+namespace ExpressionBasis.Solve
+{
+    /// <summary>
+    /// The numeric factorization by supernodes (<see cref="CholeskySupernodes"/>), left-looking
+    /// (Ng and Peyton 1993; Davis, Direct Methods, §9.1): each supernode's panel gathers C's
+    /// entries, subtracts the products of the panels below it that reach its columns (each such
+    /// descendant once per supernode, all its rows from there down at once), then factors itself
+    /// densely. The updates are dense loops over contiguous columns instead of a scattered
+    /// update per entry: where L's work is in large supernodes (the correspondence's fits: 96%
+    /// of it in supernodes of 8 columns or more, 78% in 32 or more), this is several times
+    /// faster than row by row. One thread. The same L as <see cref="CholeskyFactor"/>'s up-looking
+    /// order to rounding, not to the bit: the transfer, whose outputs are byte-identical from run
+    /// to run, keeps the up-looking one.
+    /// </summary>
+    internal static class SupernodalCholesky
+    {
+        /// <summary>Factors C (its values <paramref name="cx"/> in <see cref="CholeskySymbolic.CRows"/>' order) into
+        /// L stored column by column as the up-looking factorization stores it (<paramref name="rows"/>,
+        /// <paramref name="values"/>, positions from <see cref="CholeskySymbolic.LColumns"/>). Returns
+        /// the first column whose pivot is not positive, or −1.</summary>
+        public static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values)
+        {
+            var panel = sn.Rent();
+            try { return Factor(symbolic, sn, cx, rows, values, panel); }
+            finally { sn.Return(panel); }
+        }
+
+        static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values, double[] panel)
+        {
+            int n = symbolic.Size, count = sn.Count;
+            var first = sn.First;
+            var of = sn.Of;
+            var rowStart = sn.RowStart;
+            var srows = sn.Rows;
+            var panelStart = sn.PanelStart;
+            Array.Clear(panel, 0, panel.Length);
+            var place = sn.PanelPlaceOfC;
+            for (int e = 0; e < cx.Length; e++) panel[place[e]] = cx[e];
+
+            // Descendants waiting to update a supernode: a list per supernode (head, next), and
+            // each descendant's next row still to apply (its place in its own rows).
+            var head = new int[count];
+            var next = new int[count];
+            var position = new int[count];
+            for (int t = 0; t < count; t++) head[t] = -1;
+            var map = new int[n];
+            var update = new double[sn.MaxRows * sn.MaxRows];
+
+            for (int s = 0; s < count; s++)
+            {
+                int f = first[s], width = first[s + 1] - f, last = f + width - 1;
+                int m = rowStart[s + 1] - rowStart[s], rs = rowStart[s], ps = panelStart[s];
+                for (int r = 0; r < m; r++) map[srows[rs + r]] = r;
+
+                for (int d = head[s]; d != -1;)
+                {
+                    int nextDescendant = next[d];
+                    int md = rowStart[d + 1] - rowStart[d], rd = rowStart[d], pd = panelStart[d], wd = first[d + 1] - first[d];
+                    int p1 = position[d], p2 = p1;
+                    while (p2 + 1 < md && srows[rd + p2 + 1] <= last) p2++;
+                    int k = p2 - p1 + 1, r = md - p1; // its rows within s's columns, and all from there down
+                    // update(i, j) = Σ_c L_d(p1 + i, c) L_d(p1 + j, c), i ≥ j, column j at j·r.
+                    for (int j0 = 0; j0 < k; j0 += Block)
+                        Products(panel, pd + p1, md, wd, j0, Math.Min(Block, k - j0), j0, r, update, j0 * r, r);
+                    for (int j = 0; j < k; j++)
+                    {
+                        int target = ps + (srows[rd + p1 + j] - f) * m, u = j * r;
+                        for (int i = j; i < r; i++) panel[target + map[srows[rd + p1 + i]]] -= update[u + i];
+                    }
+                    if (p2 + 1 < md)
+                    {
+                        position[d] = p2 + 1;
+                        int t = of[srows[rd + p2 + 1]];
+                        next[d] = head[t];
+                        head[t] = d;
+                    }
+                    d = nextDescendant;
+                }
+
+                // The panel itself, Block columns at a time (left-looking within the supernode): the
+                // block less the products of the columns before it, then its own columns one by one.
+                for (int c0 = 0; c0 < width; c0 += Block)
+                {
+                    int bw = Math.Min(Block, width - c0), len = m - c0;
+                    if (c0 > 0)
+                    {
+                        Products(panel, ps, m, c0, c0, bw, c0, m, update, -c0, len);
+                        for (int j = 0; j < bw; j++)
+                        {
+                            int column = ps + (c0 + j) * m, u = j * len - c0;
+                            for (int i = c0 + j; i < m; i++) panel[column + i] -= update[u + i];
+                        }
+                    }
+                    for (int c = c0; c < c0 + bw; c++)
+                    {
+                        int column = ps + c * m;
+                        for (int c2 = c0; c2 < c; c2++)
+                        {
+                            int other = ps + c2 * m;
+                            double l = panel[other + c];
+                            if (l == 0) continue;
+                            for (int i = c; i < m; i++) panel[column + i] -= panel[other + i] * l;
+                        }
+                        double pivot = panel[column + c];
+                        if (!(pivot > 0)) return f + c;
+                        pivot = Math.Sqrt(pivot);
+                        panel[column + c] = pivot;
+                        for (int i = c + 1; i < m; i++) panel[column + i] /= pivot;
+                    }
+                }
+                if (m > width)
+                {
+                    position[s] = width;
+                    int t = of[srows[rs + width]];
+                    next[s] = head[t];
+                    head[t] = s;
+                }
+
+                // Into L's columns: column f + c holds rows from its diagonal down.
+                var lp = symbolic.LColumns;
+                for (int c = 0; c < width; c++)
+                {
+                    int column = ps + c * m, to = lp[f + c];
+                    for (int i = c; i < m; i++, to++)
+                    {
+                        rows[to] = srows[rs + i];
+                        values[to] = panel[column + i];
+                    }
+                }
+            }
+            return -1;
+        }
+
+        /// <summary>Columns handled at once by <see cref="Products"/>.</summary>
+        const int Block = 4;
+
+        /// <summary>
+        /// The dense products at the heart of both steps: for the panel columns c &lt; <paramref name="columns"/>
+        /// (column c's entries from <paramref name="start"/> + c · <paramref name="stride"/>), each of
+        /// S(i, j) = Σ_c P(i, c) P(<paramref name="jRow"/> + j, c) for j &lt; <paramref name="jCount"/> (at most
+        /// <see cref="Block"/>) and i from <paramref name="iFrom"/> to <paramref name="iTo"/>, written to
+        /// <paramref name="into"/>[<paramref name="offset"/> + j · <paramref name="jStride"/> + i]. Each S(i, j)
+        /// is summed over c in order in a register: four columns of S and several rows side by side,
+        /// each P(i, c) read once for four products (SIMD where the machine has it).
+        /// </summary>
+        static void Products(double[] panel, int start, int stride, int columns, int jRow, int jCount, int iFrom, int iTo,
+                             double[] into, int offset, int jStride)
+        {
+            int lanes = Vector<double>.Count;
+            int i = iFrom;
+            if (jCount == Block && Vector.IsHardwareAccelerated)
+            {
+                for (; i + lanes <= iTo; i += lanes)
+                {
+                    Vector<double> s0 = Vector<double>.Zero, s1 = s0, s2 = s0, s3 = s0;
+                    for (int c = 0, column = start; c < columns; c++, column += stride)
+                    {
+                        var x = new Vector<double>(panel, column + i);
+                        int j = column + jRow;
+                        s0 += x * panel[j];
+                        s1 += x * panel[j + 1];
+                        s2 += x * panel[j + 2];
+                        s3 += x * panel[j + 3];
+                    }
+                    s0.CopyTo(into, offset + i);
+                    s1.CopyTo(into, offset + jStride + i);
+                    s2.CopyTo(into, offset + 2 * jStride + i);
+                    s3.CopyTo(into, offset + 3 * jStride + i);
+                }
+            }
+            for (; i < iTo; i++)
+                for (int j = 0; j < jCount; j++)
+                {
+                    double sum = 0;
+                    for (int c = 0, column = start; c < columns; c++, column += stride) sum += panel[column + i] * panel[column + jRow + j];
+                    into[offset + j * jStride + i] = sum;
+                }
+        }
+    }
+}
