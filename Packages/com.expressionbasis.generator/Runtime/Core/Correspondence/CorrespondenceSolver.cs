@@ -117,12 +117,15 @@ namespace ExpressionBasis.Correspondence
             var previousTriangle = new int[n];
             for (int v = 0; v < n; v++) previousTriangle[v] = -1;
             CholeskyFactor lastFactor = null; // its arrays serve the next round's
+            CSparse.Storage.CompressedColumnStorage<double> a = null;
             foreach (var wc in weights)
             {
                 cancel.ThrowIfCancellationRequested();
                 var clock = Stopwatch.StartNew();
                 double w = wc / (edge * edge);
-                var a = a0.Clone(true);
+                // The constant part again, in the last round's copy (a new one each round was 12 MB on the ICT head).
+                if (a == null) a = a0.Clone(true);
+                else Array.Copy(a0.Values, a.Values, a0.Values.Length);
                 var rx = (double[])terms.Rx.Clone();
                 var ry = (double[])terms.Ry.Clone();
                 var rz = (double[])terms.Rz.Clone();

@@ -316,20 +316,66 @@ namespace ExpressionBasis.Correspondence
         /// <summary>
         /// <see cref="Closest(Vec3, Vec3, double)"/> started from a guess: <paramref name="hint"/>, a
         /// triangle near the answer (the one this query point found last round of an ICP, where
-        /// it moved little), or −1 for none. Where the hint passes the normal filter, its own
-        /// distance bounds the search (a nearer triangle must lie in that ball, so the tree prunes
-        /// at once and opens a few leaves instead of a path of boxes from the root). The same
-        /// triangle and point as without a hint (<see cref="BoundAbove"/>).
+        /// it moved little), or −1 for none. The search starts at the hint's leaf and climbs: the
+        /// leaf's triangles bound it at once, and on the way up to the root each sibling subtree
+        /// whose box is nearer than the best so far is searched (most are not), instead of a path
+        /// of boxes from the root down (about half the boxes and triangles tested, in the marker
+        /// suggestion's registrations). Every triangle that could be nearer is tested, so the
+        /// closest point and its distance are those found without a hint; of two triangles at
+        /// exactly that distance (the point on an edge they share) either may be returned.
         /// </summary>
         public SurfacePoint Closest(Vec3 query, Vec3 normal, int hint)
         {
-            if (hint < 0 || hint >= _normal.Length || normal.LengthSquared > 0 && !(Vec3.Dot(_normal[hint], normal) > 0))
-                return Closest(query, normal, double.PositiveInfinity, null, null);
-            double distance = DistanceTo(hint, query);
-            var hit = distance < double.PositiveInfinity ? Closest(query, normal, BoundAbove(distance), null, null) : default;
-            // The hint lies within the bound, so something is found; the fallback is for a hint the
-            // search cannot accept (a degenerate triangle under a normal filter).
-            return hit.Found ? hit : Closest(query, normal, double.PositiveInfinity, null, null);
+            if (hint < 0 || hint >= _normal.Length || _nodes.Length == 0) return Closest(query, normal, double.PositiveInfinity, null, null);
+            var up = Upward();
+            int place = up.PlaceOf[hint];
+            if (place < 0) return Closest(query, normal, double.PositiveInfinity, null, null);
+            var q = new Query(this, query, normal, null, null);
+            var best = new SurfacePoint { Triangle = -1, Distance = double.PositiveInfinity };
+            double best2 = double.PositiveInfinity;
+            int node = up.LeafOf[place];
+            Search(node, in q, ref best, ref best2);
+            while (node != 0)
+            {
+                int parent = up.Parent[node];
+                int sibling = _nodes[parent].Left == node ? _nodes[parent].Right : _nodes[parent].Left;
+                Search(sibling, in q, ref best, ref best2); // returns at once where the sibling's box is no nearer
+                node = parent;
+            }
+            return best;
+        }
+
+        /// <summary>What a search from a leaf upwards needs: each node's parent, each triangle's place
+        /// in the leaves' order (−1: not in the tree) and each place's leaf; made on first use.</summary>
+        sealed class UpwardLinks
+        {
+            public int[] Parent, PlaceOf, LeafOf;
+        }
+
+        UpwardLinks _upward;
+
+        UpwardLinks Upward()
+        {
+            var links = System.Threading.Volatile.Read(ref _upward);
+            if (links != null) return links;
+            links = new UpwardLinks
+            {
+                Parent = new int[_nodes.Length],
+                PlaceOf = new int[_normal.Length],
+                LeafOf = new int[_order.Length],
+            };
+            links.Parent[0] = -1;
+            for (int k = 0; k < _nodes.Length; k++)
+            {
+                ref readonly Node n = ref _nodes[k];
+                if (n.Left >= 0) { links.Parent[n.Left] = k; links.Parent[n.Right] = k; }
+                else for (int i = n.Start; i < n.Start + n.Count; i++) links.LeafOf[i] = k;
+            }
+            for (int t = 0; t < links.PlaceOf.Length; t++) links.PlaceOf[t] = -1;
+            for (int i = 0; i < _order.Length; i++) links.PlaceOf[_order[i]] = i;
+            // Made twice at worst (two threads at once): the same arrays either way.
+            System.Threading.Interlocked.CompareExchange(ref _upward, links, null);
+            return _upward;
         }
 
         /// <summary>
@@ -373,20 +419,55 @@ namespace ExpressionBasis.Correspondence
         {
             var best = new SurfacePoint { Triangle = -1, Distance = maxDistance };
             if (_nodes.Length == 0) return best;
-            bool filter = normal.LengthSquared > 0;
-            var unit = filter ? normal.Normalized() : Vec3.Zero;
-            // A normal too small or too large to normalise still filters triangles, but not nodes.
-            bool cone = filter && unit.LengthSquared > 0 && unit.IsFinite;
+            var q = new Query(this, query, normal, trianglePiece, allowedPieces);
             double best2 = maxDistance * maxDistance;
-            double roundoff = 64 * Epsilon * Math.Max(_extent, MaxAbs(query));
-            double roundoff2 = roundoff * roundoff;
+            Search(0, in q, ref best, ref best2);
+            return best;
+        }
+
+        /// <summary>One query's fixed part: the point, its normal filter and the pieces allowed.</summary>
+        readonly struct Query
+        {
+            public readonly Vec3 Point, Normal, Unit;
+            public readonly bool Filter, Cone;
+            public readonly int[] TrianglePiece;
+            public readonly bool[] AllowedPieces;
+            public readonly double Roundoff2;
+
+            public Query(TriangleTree tree, Vec3 point, Vec3 normal, int[] trianglePiece, bool[] allowedPieces)
+            {
+                Point = point;
+                Normal = normal;
+                Filter = normal.LengthSquared > 0;
+                Unit = Filter ? normal.Normalized() : Vec3.Zero;
+                // A normal too small or too large to normalise still filters triangles, but not nodes.
+                Cone = Filter && Unit.LengthSquared > 0 && Unit.IsFinite;
+                TrianglePiece = trianglePiece;
+                AllowedPieces = allowedPieces;
+                double roundoff = 64 * Epsilon * Math.Max(tree._extent, MaxAbs(point));
+                Roundoff2 = roundoff * roundoff;
+            }
+        }
+
+        /// <summary>The subtree of node <paramref name="start"/> searched for a triangle nearer than
+        /// √<paramref name="best2"/>; <paramref name="best"/> and <paramref name="best2"/> are updated
+        /// with each nearer one found.</summary>
+        void Search(int start, in Query query, ref SurfacePoint best, ref double best2)
+        {
+            var p = query.Point;
+            var normal = query.Normal;
+            bool filter = query.Filter, cone = query.Cone;
+            var unit = query.Unit;
+            var allowedPieces = query.AllowedPieces;
+            var trianglePiece = query.TrianglePiece;
+            double roundoff2 = query.Roundoff2;
             // Depth-first with an explicit stack of (node, its box's squared distance): at most
             // one pending sibling per level, so depth + 1 places suffice.
             Span<int> stack = stackalloc int[_depth + 1];
             Span<double> stackDistance = stackalloc double[_depth + 1];
             int top = 0;
-            double rootDistance = BoxDistanceSquared(query, _nodes[0].Min, _nodes[0].Max);
-            if (rootDistance < best2 && !(cone && FacesAway(in _nodes[0], unit))) { stack[0] = 0; stackDistance[0] = rootDistance; top = 1; }
+            double startDistance = BoxDistanceSquared(p, _nodes[start].Min, _nodes[start].Max);
+            if (startDistance < best2 && !(cone && FacesAway(in _nodes[start], unit))) { stack[0] = start; stackDistance[0] = startDistance; top = 1; }
             var nodes = _nodes;
             while (top > 0)
             {
@@ -403,11 +484,11 @@ namespace ExpressionBasis.Correspondence
                         // The triangle's plane is no farther than the triangle: where the plane is
                         // clearly farther than the best so far (PlaneSlack), so is the triangle.
                         var a = _corner[3 * i];
-                        var e = query - a;
+                        var e = p - a;
                         double h = Vec3.Dot(e, _placeNormal[i]);
                         if (h * h > best2 * (1 + 1e-6) + 2e6 * (e.LengthSquared * _planeSlack[i] + roundoff2)) continue;
-                        var q = ClosestPointOnTriangle.Find(query, a, _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
-                        double d2 = (q - query).LengthSquared;
+                        var q = ClosestPointOnTriangle.Find(p, a, _corner[3 * i + 1], _corner[3 * i + 2], out double u, out double v, out double w);
+                        double d2 = (q - p).LengthSquared;
                         if (d2 < best2)
                         {
                             best2 = d2;
@@ -420,7 +501,7 @@ namespace ExpressionBasis.Correspondence
                 // than the best so far is never pushed (the bound only shrinks).
                 ref readonly Node l = ref nodes[node.Left];
                 ref readonly Node r = ref nodes[node.Right];
-                double dl = BoxDistanceSquared(query, l.Min, l.Max), dr = BoxDistanceSquared(query, r.Min, r.Max);
+                double dl = BoxDistanceSquared(p, l.Min, l.Max), dr = BoxDistanceSquared(p, r.Min, r.Max);
                 int near = node.Left, far = node.Right;
                 if (!(dl < dr)) { near = node.Right; far = node.Left; (dl, dr) = (dr, dl); }
                 if (cone)
@@ -432,7 +513,6 @@ namespace ExpressionBasis.Correspondence
                 if (dr < best2) { stack[top] = far; stackDistance[top] = dr; top++; }
                 if (dl < best2) { stack[top] = near; stackDistance[top] = dl; top++; }
             }
-            return best;
         }
 
         /// <summary>The distance from <paramref name="query"/> to triangle <paramref name="triangle"/> (as

@@ -32,19 +32,36 @@ namespace ExpressionBasis.Solve
         /// <summary>The widest supernode's column count and the most rows of any (the factorization's scratch).</summary>
         public int MaxRows { get; }
 
-        double[] _scratch;
+        /// <summary>One factorization's working memory: the panels and the update lists.</summary>
+        internal sealed class Scratch
+        {
+            public readonly double[] Panel, Update;
+            public readonly int[] Map, Head, Next, Position;
+            public Scratch(CholeskySupernodes sn, int n)
+            {
+                Panel = new double[sn.PanelSize];
+                Update = new double[sn.MaxRows * sn.MaxRows];
+                Map = new int[n];
+                Head = new int[sn.Count];
+                Next = new int[sn.Count];
+                Position = new int[sn.Count];
+            }
+        }
 
-        /// <summary>A panel array of <see cref="PanelSize"/> for one factorization (the last one's,
-        /// given back with <see cref="Return"/>, where there is one: the correspondence's rounds
-        /// factor one after another, and a fresh 20 MB array each time cost the kernel's zeroing of
-        /// its pages); its contents are the caller's to overwrite.</summary>
-        public double[] Rent() => System.Threading.Interlocked.Exchange(ref _scratch, null) ?? new double[PanelSize];
+        Scratch _scratch;
+        readonly int _size;
 
-        public void Return(double[] panel) => _scratch = panel;
+        /// <summary>Working memory for one factorization (the last one's, given back with
+        /// <see cref="Return"/>, where there is one: the correspondence's rounds factor one after
+        /// another, and fresh arrays of 20 MB and more each time cost the kernel's zeroing of their
+        /// pages); its contents are the caller's to overwrite.</summary>
+        public Scratch Rent() => System.Threading.Interlocked.Exchange(ref _scratch, null) ?? new Scratch(this, _size);
+
+        public void Return(Scratch scratch) => _scratch = scratch;
 
         public CholeskySupernodes(CholeskySymbolic s)
         {
-            int n = s.Size;
+            int n = _size = s.Size;
             var parent = s.Parent;
             var lp = s.LColumns;
             var children = new int[n];
@@ -61,29 +78,56 @@ namespace ExpressionBasis.Solve
             First = first.ToArray();
             int count = Count;
 
-            // Each supernode's rows: those of its first column, from the rows of L (row k of L is
-            // the reach of C(:, k), so k is appended to its columns in increasing order).
+            // C's entries row by row: row i's are the lower triangle's column i (entry (i, k), i ≤ k, is L's row k).
+            var cp = s.CColumns;
+            var ci = s.CRows;
+            var byRow = new int[n + 1];
+            foreach (int i in ci) byRow[i + 1]++;
+            for (int i = 0; i < n; i++) byRow[i + 1] += byRow[i];
+            var next = new int[n];
+            Array.Copy(byRow, next, n);
+            var entries = new int[ci.Length];
+            var column = new int[ci.Length];
+            for (int k = 0; k < n; k++)
+                for (int p = cp[k]; p < cp[k + 1]; p++) { entries[next[ci[p]]++] = p; column[p] = k; }
+
+            // Each supernode's rows: its own columns, then those below that C has in its columns or
+            // its children (the supernodes whose last column's parent is its first) have below it —
+            // the structure of its first column, assembled up the tree instead of row by row.
+            var childHead = new int[count];
+            var childNext = new int[count];
+            for (int t = 0; t < count; t++) childHead[t] = -1;
+            for (int t = count - 1; t >= 0; t--)
+            {
+                int up = parent[First[t + 1] - 1];
+                if (up < 0) continue;
+                childNext[t] = childHead[of[up]];
+                childHead[of[up]] = t;
+            }
             var rowStart = RowStart = new int[count + 1];
             for (int t = 0; t < count; t++) rowStart[t + 1] = rowStart[t] + lp[First[t] + 1] - lp[First[t]];
             var rows = Rows = new int[rowStart[count]];
-            var fill = new int[count];
-            Array.Copy(rowStart, fill, count);
-            var pattern = new int[n];
-            var mark = new int[n];
-            var cp = s.CColumns;
-            var ci = s.CRows;
-            for (int k = 0; k < n; k++)
+            var seen = new int[n];
+            for (int t = 0; t < count; t++)
             {
-                int top = CholeskySymbolic.Reach(k, cp, ci, parent, pattern, mark);
-                for (int t = top; t < n; t++)
-                {
-                    int i = pattern[t];
-                    if (First[of[i]] == i) rows[fill[of[i]]++] = k;
-                }
-                if (First[of[k]] == k) rows[fill[of[k]]++] = k; // the diagonal (rows after it come from later k)
+                int f = First[t], l = First[t + 1] - 1, at = rowStart[t], stamp = t + 1;
+                for (int j = f; j <= l; j++) { rows[at++] = j; seen[j] = stamp; }
+                int below = at;
+                for (int j = f; j <= l; j++)
+                    for (int q = byRow[j]; q < byRow[j + 1]; q++)
+                    {
+                        int k = column[entries[q]];
+                        if (k > l && seen[k] != stamp) { seen[k] = stamp; rows[at++] = k; }
+                    }
+                for (int d = childHead[t]; d != -1; d = childNext[d])
+                    for (int q = rowStart[d] + (First[d + 1] - First[d]); q < rowStart[d + 1]; q++)
+                    {
+                        int k = rows[q];
+                        if (k > l && seen[k] != stamp) { seen[k] = stamp; rows[at++] = k; }
+                    }
+                if (at != rowStart[t + 1]) throw new InvalidOperationException($"supernode {t}: {at - rowStart[t]} rows, its first column has {rowStart[t + 1] - rowStart[t]}");
+                Array.Sort(rows, below, at - below);
             }
-            // The diagonal was appended when row k = the first column came, after the rows above it
-            // in that column (none: L is lower), so each list is ascending and starts with it.
 
             var panelStart = PanelStart = new int[count + 1];
             int maxRows = 0;
@@ -99,15 +143,6 @@ namespace ExpressionBasis.Solve
             // Where each entry of C lands: (i, k) with i ≤ k is column i, row k of the lower triangle.
             var place = PanelPlaceOfC = new int[ci.Length];
             var map = new int[n];
-            var byRow = new int[n + 1]; // C's entries row by row (the lower triangle's columns)
-            foreach (int i in ci) byRow[i + 1]++;
-            for (int i = 0; i < n; i++) byRow[i + 1] += byRow[i];
-            var next = new int[n];
-            Array.Copy(byRow, next, n);
-            var entries = new int[ci.Length];
-            var column = new int[ci.Length];
-            for (int k = 0; k < n; k++)
-                for (int p = cp[k]; p < cp[k + 1]; p++) { entries[next[ci[p]]++] = p; column[p] = k; }
             for (int t = 0; t < count; t++)
             {
                 int m = rowStart[t + 1] - rowStart[t];

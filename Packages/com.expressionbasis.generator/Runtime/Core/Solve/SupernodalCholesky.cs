@@ -23,13 +23,14 @@ namespace ExpressionBasis.Solve
         /// the first column whose pivot is not positive, or −1.</summary>
         public static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values)
         {
-            var panel = sn.Rent();
-            try { return Factor(symbolic, sn, cx, rows, values, panel); }
-            finally { sn.Return(panel); }
+            var scratch = sn.Rent();
+            try { return Factor(symbolic, sn, cx, rows, values, scratch); }
+            finally { sn.Return(scratch); }
         }
 
-        static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values, double[] panel)
+        static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values, CholeskySupernodes.Scratch scratch)
         {
+            var panel = scratch.Panel;
             int n = symbolic.Size, count = sn.Count;
             var first = sn.First;
             var of = sn.Of;
@@ -42,12 +43,12 @@ namespace ExpressionBasis.Solve
 
             // Descendants waiting to update a supernode: a list per supernode (head, next), and
             // each descendant's next row still to apply (its place in its own rows).
-            var head = new int[count];
-            var next = new int[count];
-            var position = new int[count];
+            var head = scratch.Head;
+            var next = scratch.Next;
+            var position = scratch.Position;
             for (int t = 0; t < count; t++) head[t] = -1;
-            var map = new int[n];
-            var update = new double[sn.MaxRows * sn.MaxRows];
+            var map = scratch.Map;
+            var update = scratch.Update;
 
             for (int s = 0; s < count; s++)
             {
