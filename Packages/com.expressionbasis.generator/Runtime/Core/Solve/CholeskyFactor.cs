@@ -36,9 +36,10 @@ namespace ExpressionBasis.Solve
         /// when a pivot is not positive.</summary>
         /// <param name="bySupernodes">False (the default): up-looking, row by row, the same L to the last
         /// bit whatever the thread count (the transfer's outputs are byte-identical from run to run and
-        /// machine to machine). True: by supernodes (<see cref="SupernodalCholesky"/>), one thread, several
-        /// times faster where the fill forms large dense blocks (the correspondence's fits); L agrees
-        /// to rounding.</param>
+        /// machine to machine). True: by supernodes (<see cref="SupernodalCholesky"/>), subtrees side by
+        /// side as the up-looking order has them, several times faster where the fill forms large dense
+        /// blocks (the correspondence's fits); L agrees to rounding, and with another thread count may
+        /// differ in its last bits.</param>
         /// <param name="replaces">A factor of the same analysis that is no longer needed (the last round's):
         /// its arrays are reused for this one, and it must not be used again.</param>
         public CholeskyFactor(CholeskySymbolic symbolic, CompressedColumnStorage<double> upper, int maxThreads = 0, bool bySupernodes = false,
@@ -62,7 +63,7 @@ namespace ExpressionBasis.Solve
                 _rows = new int[lp[n]];
                 _values = new double[lp[n]];
             }
-            if (bySupernodes) FactorizeBySupernodes(upper.Values);
+            if (bySupernodes) FactorizeBySupernodes(upper.Values, maxThreads > 0 ? maxThreads : Environment.ProcessorCount);
             else Factorize(upper.Values, maxThreads > 0 ? maxThreads : Environment.ProcessorCount);
         }
 
@@ -74,14 +75,16 @@ namespace ExpressionBasis.Solve
             values = (double[])_values.Clone();
         }
 
-        void FactorizeBySupernodes(double[] aValues)
+        void FactorizeBySupernodes(double[] aValues, int threads)
         {
             var s = _symbolic;
             var cx = new double[s.CRows.Length];
             var entry = s.CEntryOfA;
             for (int p = 0; p < entry.Length; p++)
                 if (entry[p] >= 0) cx[entry[p]] = aValues[p];
-            int failed = SupernodalCholesky.Factor(s, s.Supernodes(), cx, _rows, _values);
+            var supernodes = s.Supernodes();
+            int failed = SupernodalCholesky.Factor(s, supernodes, cx, _rows, _values, threads);
+            FactorWorkers = Math.Max(1, supernodes.Split(s, threads).Workers.Length);
             if (failed >= 0) throw new NotPositiveDefiniteException(failed);
         }
 

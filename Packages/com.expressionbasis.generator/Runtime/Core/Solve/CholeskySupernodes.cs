@@ -32,32 +32,86 @@ namespace ExpressionBasis.Solve
         /// <summary>The widest supernode's column count and the most rows of any (the factorization's scratch).</summary>
         public int MaxRows { get; }
 
-        /// <summary>One factorization's working memory: the panels and the update lists.</summary>
+        /// <summary>One factorization's working memory: the panels, each supernode's place in the
+        /// update lists, and each thread's own (<see cref="ThreadScratch"/>).</summary>
         internal sealed class Scratch
         {
-            public readonly double[] Panel, Update;
-            public readonly int[] Map, Head, Next, Position;
-            public Scratch(CholeskySupernodes sn, int n)
+            public readonly double[] Panel;
+            public readonly int[] Next, Position;
+            public readonly ThreadScratch[] Threads;
+            public Scratch(CholeskySupernodes sn, int n, int threads)
             {
                 Panel = new double[sn.PanelSize];
+                Next = new int[sn.Count];
+                Position = new int[sn.Count];
+                Threads = new ThreadScratch[threads];
+                for (int t = 0; t < threads; t++) Threads[t] = new ThreadScratch(sn, n);
+            }
+        }
+
+        /// <summary>A thread's rows map, update buffer and list heads.</summary>
+        internal sealed class ThreadScratch
+        {
+            public readonly double[] Update;
+            public readonly int[] Map, Head;
+            public ThreadScratch(CholeskySupernodes sn, int n)
+            {
                 Update = new double[sn.MaxRows * sn.MaxRows];
                 Map = new int[n];
                 Head = new int[sn.Count];
-                Next = new int[sn.Count];
-                Position = new int[sn.Count];
             }
         }
 
         Scratch _scratch;
         readonly int _size;
 
-        /// <summary>Working memory for one factorization (the last one's, given back with
-        /// <see cref="Return"/>, where there is one: the correspondence's rounds factor one after
-        /// another, and fresh arrays of 20 MB and more each time cost the kernel's zeroing of their
-        /// pages); its contents are the caller's to overwrite.</summary>
-        public Scratch Rent() => System.Threading.Interlocked.Exchange(ref _scratch, null) ?? new Scratch(this, _size);
+        /// <summary>Working memory for one factorization on <paramref name="threads"/> threads (the last
+        /// one's, given back with <see cref="Return"/>, where there is one: the correspondence's rounds
+        /// factor one after another, and fresh arrays of 20 MB and more each time cost the kernel's
+        /// zeroing of their pages); its contents are the caller's to overwrite.</summary>
+        public Scratch Rent(int threads)
+        {
+            var s = System.Threading.Interlocked.Exchange(ref _scratch, null);
+            return s != null && s.Threads.Length == threads ? s : new Scratch(this, _size, threads);
+        }
 
         public void Return(Scratch scratch) => _scratch = scratch;
+
+        /// <summary>Which supernodes each worker factors (those whose first column is in its subtrees of
+        /// <see cref="CholeskySymbolic.Schedule"/>: a supernode's descendants are its first column's), and
+        /// the rest, the top, in increasing order each.</summary>
+        internal sealed class Assignment
+        {
+            public int[][] Workers;
+            public int[] Top;
+        }
+
+        Assignment _split;
+        int _splitThreads;
+
+        public Assignment Split(CholeskySymbolic symbolic, int threads)
+        {
+            lock (this)
+            {
+                if (_split != null && _splitThreads == threads) return _split;
+                var schedule = symbolic.Schedule(threads);
+                var owner = new int[_size];
+                for (int j = 0; j < _size; j++) owner[j] = -1;
+                for (int w = 0; w < schedule.Workers.Length; w++) foreach (int j in schedule.Workers[w]) owner[j] = w;
+                var lists = new System.Collections.Generic.List<int>[schedule.Workers.Length + 1];
+                for (int w = 0; w < lists.Length; w++) lists[w] = new System.Collections.Generic.List<int>();
+                for (int t = 0; t < Count; t++)
+                {
+                    int o = owner[First[t]];
+                    lists[o < 0 ? schedule.Workers.Length : o].Add(t);
+                }
+                var split = new Assignment { Workers = new int[schedule.Workers.Length][], Top = lists[schedule.Workers.Length].ToArray() };
+                for (int w = 0; w < schedule.Workers.Length; w++) split.Workers[w] = lists[w].ToArray();
+                _split = split;
+                _splitThreads = threads;
+                return split;
+            }
+        }
 
         public CholeskySupernodes(CholeskySymbolic s)
         {

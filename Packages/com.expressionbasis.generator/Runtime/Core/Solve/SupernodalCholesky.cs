@@ -11,7 +11,8 @@ namespace ExpressionBasis.Solve
     /// densely. The updates are dense loops over contiguous columns instead of a scattered
     /// update per entry: where L's work is in large supernodes (the correspondence's fits: 96%
     /// of it in supernodes of 8 columns or more, 78% in 32 or more), this is several times
-    /// faster than row by row. One thread. The same L as <see cref="CholeskyFactor"/>'s up-looking
+    /// faster than row by row. Independent subtrees on separate cores, as the up-looking order
+    /// splits them (<see cref="CholeskySchedule"/>), the top after them. The same L as <see cref="CholeskyFactor"/>'s up-looking
     /// order to rounding, not to the bit: the transfer, whose outputs are byte-identical from run
     /// to run, keeps the up-looking one.
     /// </summary>
@@ -19,66 +20,97 @@ namespace ExpressionBasis.Solve
     {
         /// <summary>Factors C (its values <paramref name="cx"/> in <see cref="CholeskySymbolic.CRows"/>' order) into
         /// L stored column by column as the up-looking factorization stores it (<paramref name="rows"/>,
-        /// <paramref name="values"/>, positions from <see cref="CholeskySymbolic.LColumns"/>). Returns
-        /// the first column whose pivot is not positive, or −1.</summary>
-        public static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values)
+        /// <paramref name="values"/>, positions from <see cref="CholeskySymbolic.LColumns"/>), the supernodes
+        /// of independent subtrees on up to <paramref name="threads"/> cores (<see cref="CholeskySchedule"/>'s
+        /// split), the top after them on one. Returns the first column whose pivot is not positive, or −1.</summary>
+        public static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values, int threads)
         {
-            var scratch = sn.Rent();
-            try { return Factor(symbolic, sn, cx, rows, values, scratch); }
+            var split = sn.Split(symbolic, threads);
+            var scratch = sn.Rent(split.Workers.Length + 1);
+            try
+            {
+                var panel = scratch.Panel;
+                Array.Clear(panel, 0, panel.Length);
+                var place = sn.PanelPlaceOfC;
+                for (int e = 0; e < cx.Length; e++) panel[place[e]] = cx[e];
+                int workers = split.Workers.Length;
+                var heads = new int[workers + 1][];
+                for (int w = 0; w <= workers; w++)
+                {
+                    heads[w] = scratch.Threads[w].Head;
+                    for (int t = 0; t < sn.Count; t++) heads[w][t] = -1;
+                }
+                int failed = -1;
+                if (workers > 0)
+                {
+                    var results = new int[workers];
+                    System.Threading.Tasks.Parallel.For(0, workers, new System.Threading.Tasks.ParallelOptions { MaxDegreeOfParallelism = workers },
+                        w => results[w] = Run(split.Workers[w], symbolic, sn, scratch, scratch.Threads[w], heads[w], null, rows, values));
+                    foreach (int r in results) if (r >= 0 && (failed < 0 || r < failed)) failed = r;
+                }
+                if (failed < 0) failed = Run(split.Top, symbolic, sn, scratch, scratch.Threads[workers], heads[workers], workers > 0 ? heads : null, rows, values);
+                return failed;
+            }
             finally { sn.Return(scratch); }
         }
 
-        static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values, CholeskySupernodes.Scratch scratch)
+        /// <summary>
+        /// The supernodes of <paramref name="order"/> (increasing), each: its panel less the updates of
+        /// its descendants that wait in <paramref name="ownHead"/> (and, for the top, in every worker's
+        /// <paramref name="allHeads"/>, whose lists the workers left there), then itself; a descendant
+        /// that reaches further is linked into <paramref name="ownHead"/> for the next supernode it
+        /// updates. Returns the first column whose pivot is not positive, or −1.
+        /// </summary>
+        static int Run(int[] order, CholeskySymbolic symbolic, CholeskySupernodes sn, CholeskySupernodes.Scratch scratch,
+                       CholeskySupernodes.ThreadScratch own, int[] ownHead, int[][] allHeads, int[] rows, double[] values)
         {
             var panel = scratch.Panel;
-            int n = symbolic.Size, count = sn.Count;
+            var next = scratch.Next;
+            var position = scratch.Position;
             var first = sn.First;
             var of = sn.Of;
             var rowStart = sn.RowStart;
             var srows = sn.Rows;
             var panelStart = sn.PanelStart;
-            Array.Clear(panel, 0, panel.Length);
-            var place = sn.PanelPlaceOfC;
-            for (int e = 0; e < cx.Length; e++) panel[place[e]] = cx[e];
+            var lp = symbolic.LColumns;
+            var map = own.Map;
+            var update = own.Update;
 
-            // Descendants waiting to update a supernode: a list per supernode (head, next), and
-            // each descendant's next row still to apply (its place in its own rows).
-            var head = scratch.Head;
-            var next = scratch.Next;
-            var position = scratch.Position;
-            for (int t = 0; t < count; t++) head[t] = -1;
-            var map = scratch.Map;
-            var update = scratch.Update;
-
-            for (int s = 0; s < count; s++)
+            foreach (int s in order)
             {
                 int f = first[s], width = first[s + 1] - f, last = f + width - 1;
                 int m = rowStart[s + 1] - rowStart[s], rs = rowStart[s], ps = panelStart[s];
                 for (int r = 0; r < m; r++) map[srows[rs + r]] = r;
 
-                for (int d = head[s]; d != -1;)
+                for (int list = 0; list < (allHeads?.Length ?? 1); list++)
                 {
-                    int nextDescendant = next[d];
-                    int md = rowStart[d + 1] - rowStart[d], rd = rowStart[d], pd = panelStart[d], wd = first[d + 1] - first[d];
-                    int p1 = position[d], p2 = p1;
-                    while (p2 + 1 < md && srows[rd + p2 + 1] <= last) p2++;
-                    int k = p2 - p1 + 1, r = md - p1; // its rows within s's columns, and all from there down
-                    // update(i, j) = Σ_c L_d(p1 + i, c) L_d(p1 + j, c), i ≥ j, column j at j·r.
-                    for (int j0 = 0; j0 < k; j0 += Block)
-                        Products(panel, pd + p1, md, wd, j0, Math.Min(Block, k - j0), j0, r, update, j0 * r, r);
-                    for (int j = 0; j < k; j++)
+                    var head = allHeads != null ? allHeads[list] : ownHead;
+                    int d = head[s];
+                    head[s] = -1;
+                    while (d != -1)
                     {
-                        int target = ps + (srows[rd + p1 + j] - f) * m, u = j * r;
-                        for (int i = j; i < r; i++) panel[target + map[srows[rd + p1 + i]]] -= update[u + i];
+                        int nextDescendant = next[d];
+                        int md = rowStart[d + 1] - rowStart[d], rd = rowStart[d], pd = panelStart[d], wd = first[d + 1] - first[d];
+                        int p1 = position[d], p2 = p1;
+                        while (p2 + 1 < md && srows[rd + p2 + 1] <= last) p2++;
+                        int k = p2 - p1 + 1, r = md - p1; // its rows within s's columns, and all from there down
+                        // update(i, j) = Σ_c L_d(p1 + i, c) L_d(p1 + j, c), i ≥ j, column j at j·r.
+                        for (int j0 = 0; j0 < k; j0 += Block)
+                            Products(panel, pd + p1, md, wd, j0, Math.Min(Block, k - j0), j0, r, update, j0 * r, r);
+                        for (int j = 0; j < k; j++)
+                        {
+                            int target = ps + (srows[rd + p1 + j] - f) * m, u = j * r;
+                            for (int i = j; i < r; i++) panel[target + map[srows[rd + p1 + i]]] -= update[u + i];
+                        }
+                        if (p2 + 1 < md)
+                        {
+                            position[d] = p2 + 1;
+                            int t = of[srows[rd + p2 + 1]];
+                            next[d] = ownHead[t];
+                            ownHead[t] = d;
+                        }
+                        d = nextDescendant;
                     }
-                    if (p2 + 1 < md)
-                    {
-                        position[d] = p2 + 1;
-                        int t = of[srows[rd + p2 + 1]];
-                        next[d] = head[t];
-                        head[t] = d;
-                    }
-                    d = nextDescendant;
                 }
 
                 // The panel itself, Block columns at a time (left-looking within the supernode): the
@@ -116,12 +148,11 @@ namespace ExpressionBasis.Solve
                 {
                     position[s] = width;
                     int t = of[srows[rs + width]];
-                    next[s] = head[t];
-                    head[t] = s;
+                    next[s] = ownHead[t];
+                    ownHead[t] = s;
                 }
 
                 // Into L's columns: column f + c holds rows from its diagonal down.
-                var lp = symbolic.LColumns;
                 for (int c = 0; c < width; c++)
                 {
                     int column = ps + c * m, to = lp[f + c];

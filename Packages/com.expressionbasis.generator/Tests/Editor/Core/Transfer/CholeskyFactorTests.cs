@@ -157,9 +157,11 @@ namespace ExpressionBasis.Tests.Transfer
         /// <summary>The factorization by supernodes gives the up-looking one's L to rounding, entry by
         /// entry in the same places, on a grid (bushy tree, large supernodes at the top) and on the
         /// random matrix (small ones), and solves the system.</summary>
-        [TestCase(60, true)]
-        [TestCase(700, false)]
-        public void BySupernodesTheSameFactorToRounding(int size, bool grid)
+        [TestCase(60, true, 1)]
+        [TestCase(60, true, 2)]
+        [TestCase(700, false, 1)]
+        [TestCase(700, false, 3)]
+        public void BySupernodesTheSameFactorToRounding(int size, bool grid, int threads)
         {
             var a = grid ? RandomGrid(size, 4) : RandomSpd(size, 9);
             var symbolic = new CholeskySymbolic(a);
@@ -167,7 +169,8 @@ namespace ExpressionBasis.Tests.Transfer
             TestContext.WriteLine($"{symbolic.Size} columns, {supernodes} supernodes, the widest {widest} columns");
             if (grid) Assert.That(widest, Is.GreaterThan(16), "a grid's top separators are dense blocks");
             var rows = new CholeskyFactor(symbolic, a);
-            var blocks = new CholeskyFactor(symbolic, a, bySupernodes: true);
+            var blocks = new CholeskyFactor(symbolic, a, threads, bySupernodes: true);
+            if (grid && threads == 2) Assert.That(blocks.FactorWorkers, Is.EqualTo(2), "a grid's subtrees on two cores");
             rows.CopyEntries(out var r1, out var v1);
             blocks.CopyEntries(out var r2, out var v2);
             Assert.That(r2, Is.EqualTo(r1), "the same pattern, column by column");
