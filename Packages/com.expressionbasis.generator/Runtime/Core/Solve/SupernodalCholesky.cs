@@ -203,13 +203,43 @@ namespace ExpressionBasis.Solve
                     s3.CopyTo(into, offset + 3 * jStride + i);
                 }
             }
-            for (; i < iTo; i++)
-                for (int j = 0; j < jCount; j++)
+            if (i >= iTo) return;
+            // The rest (or all, without SIMD: Mono's JIT, the Unity Editor's): column by column of P,
+            // each entry of it read once for the jCount products, the sums kept in place (read along
+            // P's columns, not across them).
+            for (int j = 0; j < jCount; j++)
+            {
+                int to = offset + j * jStride;
+                for (int r = i; r < iTo; r++) into[to + r] = 0;
+            }
+            for (int c = 0, column = start; c < columns; c++, column += stride)
+            {
+                int j0 = column + jRow;
+                double l0 = panel[j0], l1 = jCount > 1 ? panel[j0 + 1] : 0, l2 = jCount > 2 ? panel[j0 + 2] : 0, l3 = jCount > 3 ? panel[j0 + 3] : 0;
+                int t0 = offset, t1 = offset + jStride, t2 = offset + 2 * jStride, t3 = offset + 3 * jStride;
+                switch (jCount)
                 {
-                    double sum = 0;
-                    for (int c = 0, column = start; c < columns; c++, column += stride) sum += panel[column + i] * panel[column + jRow + j];
-                    into[offset + j * jStride + i] = sum;
+                    case 4:
+                        for (int r = i; r < iTo; r++)
+                        {
+                            double x = panel[column + r];
+                            into[t0 + r] += x * l0;
+                            into[t1 + r] += x * l1;
+                            into[t2 + r] += x * l2;
+                            into[t3 + r] += x * l3;
+                        }
+                        break;
+                    default:
+                        for (int r = i; r < iTo; r++)
+                        {
+                            double x = panel[column + r];
+                            into[t0 + r] += x * l0;
+                            if (jCount > 1) into[t1 + r] += x * l1;
+                            if (jCount > 2) into[t2 + r] += x * l2;
+                        }
+                        break;
                 }
+            }
         }
     }
 }
