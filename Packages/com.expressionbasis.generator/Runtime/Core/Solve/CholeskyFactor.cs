@@ -9,7 +9,8 @@ namespace ExpressionBasis.Solve
     /// <summary>
     /// The numeric half: L with P A Pᵀ = L Lᵀ (up-looking, row by row, Davis, Direct Methods for
     /// Sparse Linear Systems, §4.2; independent subtrees of the elimination tree on separate
-    /// cores, <see cref="CholeskySchedule"/>), and solves of blocks of right-hand sides at once.
+    /// cores, <see cref="CholeskySchedule"/>), or by supernodes (<see cref="SupernodalCholesky"/>:
+    /// the correspondence's fits), and solves of blocks of right-hand sides at once.
     /// <para>
     /// Why our own and not CSparse's SparseCholesky: CSparse keeps L private and solves one
     /// right-hand side at a time through a scratch vector inside the factorization object, so
