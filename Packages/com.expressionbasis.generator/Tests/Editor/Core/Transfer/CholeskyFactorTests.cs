@@ -105,6 +105,18 @@ namespace ExpressionBasis.Tests.Transfer
             return CompressedColumnStorage<double>.OfIndexed(coo, false);
         }
 
+        /// <summary>x with A x = <paramref name="rhs"/>, through <paramref name="f"/> (one right-hand side).</summary>
+        static double[] Solve(CholeskyFactor f, double[] rhs)
+        {
+            int n = rhs.Length;
+            var block = new double[n];
+            f.Gather(rhs, block, 0, 1);
+            f.SolveBlock(block, 1);
+            var x = new double[n];
+            f.Scatter(block, 0, 1, x);
+            return x;
+        }
+
         [Test]
         public void SubtreesFactoredOnTwoCoresGiveTheSameFactorToTheLastBit()
         {
@@ -116,17 +128,8 @@ namespace ExpressionBasis.Tests.Transfer
             Assert.That(two.FactorWorkers, Is.EqualTo(2), "a grid's elimination tree splits into two subtrees");
             int n = a.ColumnCount;
             var rhs = Enumerable.Range(0, n).Select(i => Math.Cos(0.1 * i)).ToArray();
-            double[] Solve(CholeskyFactor f)
-            {
-                var block = new double[n];
-                f.Gather(rhs, block, 0, 1);
-                f.SolveBlock(block, 1);
-                var x = new double[n];
-                f.Scatter(block, 0, 1, x);
-                return x;
-            }
-            var x1 = Solve(one);
-            var x2 = Solve(two);
+            var x1 = Solve(one, rhs);
+            var x2 = Solve(two, rhs);
             for (int i = 0; i < n; i++) Assert.That(x2[i], Is.EqualTo(x1[i]), $"row {i}");
             var expected = new double[n];
             SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
@@ -178,11 +181,7 @@ namespace ExpressionBasis.Tests.Transfer
             for (int p = 0; p < v1.Length; p++) Assert.That(v2[p], Is.EqualTo(v1[p]).Within(1e-12 * largest), $"entry {p}");
             int n = symbolic.Size;
             var rhs = Enumerable.Range(0, n).Select(i => Math.Cos(0.3 * i)).ToArray();
-            var block = new double[n];
-            blocks.Gather(rhs, block, 0, 1);
-            blocks.SolveBlock(block, 1);
-            var x = new double[n];
-            blocks.Scatter(block, 0, 1, x);
+            var x = Solve(blocks, rhs);
             var expected = new double[n];
             SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
             for (int i = 0; i < n; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(1e-11 * expected.Max(Math.Abs)), $"against CSparse, row {i}");
