@@ -29,7 +29,7 @@ namespace ExpressionBasis.Solve
         /// entry (i, k), i ≤ k, is L's (row k, column i).</summary>
         public int[] PanelPlaceOfC { get; }
         public int Count => First.Length - 1;
-        /// <summary>The widest supernode's column count and the most rows of any (the factorization's scratch).</summary>
+        /// <summary>The most rows of any supernode (the factorization's update buffer holds a few columns of that).</summary>
         public int MaxRows { get; }
 
         /// <summary>One factorization's working memory: the panels, each supernode's place in the
@@ -56,7 +56,7 @@ namespace ExpressionBasis.Solve
             public readonly int[] Map, Head;
             public ThreadScratch(CholeskySupernodes sn, int n)
             {
-                Update = new double[sn.MaxRows * sn.MaxRows];
+                Update = new double[SupernodalCholesky.Block * sn.MaxRows];
                 Map = new int[n];
                 Head = new int[sn.Count];
             }

@@ -94,13 +94,18 @@ namespace ExpressionBasis.Solve
                         int p1 = position[d], p2 = p1;
                         while (p2 + 1 < md && srows[rd + p2 + 1] <= last) p2++;
                         int k = p2 - p1 + 1, r = md - p1; // its rows within s's columns, and all from there down
-                        // update(i, j) = Σ_c L_d(p1 + i, c) L_d(p1 + j, c), i ≥ j, column j at j·r.
+                        // update(i, j) = Σ_c L_d(p1 + i, c) L_d(p1 + j, c), i ≥ j, Block columns j at a time
+                        // (rows from the block's first down, at (j − j0)·(r − j0) + i − j0), then subtracted
+                        // from s's panel: a buffer of Block × rows, whatever the supernodes' size.
                         for (int j0 = 0; j0 < k; j0 += Block)
-                            Products(panel, pd + p1, md, wd, j0, Math.Min(Block, k - j0), j0, r, update, j0 * r, r);
-                        for (int j = 0; j < k; j++)
                         {
-                            int target = ps + (srows[rd + p1 + j] - f) * m, u = j * r;
-                            for (int i = j; i < r; i++) panel[target + map[srows[rd + p1 + i]]] -= update[u + i];
+                            int jn = Math.Min(Block, k - j0), height = r - j0;
+                            Products(panel, pd + p1, md, wd, j0, jn, j0, r, update, -j0, height);
+                            for (int j = j0; j < j0 + jn; j++)
+                            {
+                                int target = ps + (srows[rd + p1 + j] - f) * m, u = (j - j0) * height - j0;
+                                for (int i = j; i < r; i++) panel[target + map[srows[rd + p1 + i]]] -= update[u + i];
+                            }
                         }
                         if (p2 + 1 < md)
                         {
@@ -167,7 +172,7 @@ namespace ExpressionBasis.Solve
         }
 
         /// <summary>Columns handled at once by <see cref="Products"/>.</summary>
-        const int Block = 4;
+        internal const int Block = 4;
 
         /// <summary>
         /// The dense products at the heart of both steps: for the panel columns c &lt; <paramref name="columns"/>
