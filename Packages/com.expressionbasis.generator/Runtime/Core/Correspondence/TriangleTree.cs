@@ -319,8 +319,8 @@ namespace ExpressionBasis.Correspondence
         /// it moved little), or −1 for none. The search starts at the hint's leaf and climbs: the
         /// leaf's triangles bound it at once, and on the way up to the root each sibling subtree
         /// whose box is nearer than the best so far is searched (most are not), instead of a path
-        /// of boxes from the root down (about half the boxes and triangles tested, in the marker
-        /// suggestion's registrations). Every triangle that could be nearer is tested, so the
+        /// of boxes from the root down (the marker suggestion's registrations: their phase 1.8-1.9 s
+        /// against 1.8-2.2 s, within the bench machine's noise). Every triangle that could be nearer is tested, so the
         /// closest point and its distance are those found without a hint; of two triangles at
         /// exactly that distance (the point on an edge they share) either may be returned.
         /// </summary>
