@@ -67,10 +67,8 @@ namespace ExpressionBasis.Correspondence
             for (int v = 0; v < n; v++)
                 if (!inTriangle[v]) { isFixed[v] = true; fixedValue[v] = aligned[v]; } // untouched or left out: where aligned
             bool anyHeld = false;
-            foreach (var p in markers.Pairs)
-                if (options.Holds(p)) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
-            if (options.AlsoHeld != null)
-                foreach (var p in options.AlsoHeld.Pairs) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
+            var held = markers.Pairs.Where(options.Holds).Concat(options.AlsoHeld?.Pairs ?? Enumerable.Empty<MarkerPair>());
+            foreach (var p in held) { isFixed[p.Source] = true; fixedValue[p.Source] = target[p.Target]; anyHeld = true; }
             var column = new int[unknowns];
             int size = 0;
             for (int u = 0; u < unknowns; u++) column[u] = isFixed[u] ? -1 : size++;
@@ -287,19 +285,10 @@ namespace ExpressionBasis.Correspondence
             // the search (the nearest point is the same, found with fewer boxes opened); the
             // margin covers rounding.
             var distance = new double[n];
-            if (!o.MeasureDistances)
-            {
-                for (int v = 0; v < n; v++) if (hasClosest[v]) close += (x[v] - closest[v]).LengthSquared;
-                return new CorrespondenceRound
-                {
-                    ClosestPointWeight = wc, Smoothness = o.SmoothnessWeight * smooth, Identity = o.IdentityWeight * identity,
-                    ClosestPoint = w * close, MeanDistance = double.NaN, MaxDistance = double.NaN,
-                };
-            }
             Parallel.For(0, n, parallel, v =>
             {
                 distance[v] = -1;
-                if (!fitted[v]) return; // left out (or only in degenerate triangles): not fitted
+                if (!fitted[v] || !o.MeasureDistances) return; // left out (or only in degenerate triangles): not fitted
                 double bound = hasClosest[v] ? TriangleTree.BoundAbove((x[v] - closest[v]).Length) : double.PositiveInfinity;
                 var hit = targetTree.Closest(x[v], Vec3.Zero, bound);
                 if (hit.Found) distance[v] = hit.Distance;
@@ -320,8 +309,8 @@ namespace ExpressionBasis.Correspondence
                 Smoothness = o.SmoothnessWeight * smooth,
                 Identity = o.IdentityWeight * identity,
                 ClosestPoint = w * close,
-                MeanDistance = measured > 0 ? sum / measured / diagonal : 0,
-                MaxDistance = max / diagonal,
+                MeanDistance = !o.MeasureDistances ? double.NaN : measured > 0 ? sum / measured / diagonal : 0,
+                MaxDistance = !o.MeasureDistances ? double.NaN : max / diagonal,
             };
         }
     }

@@ -97,10 +97,13 @@ namespace ExpressionBasis.Landmarks
             cancel.ThrowIfCancellationRequested();
 
             var finder = new LandmarkTargets(target, targetTriangles, tree);
+            // The clicked pairs by their source vertex: held in every fit and kept as given.
+            var byClick = new Dictionary<int, MarkerPair>();
+            if (clicked != null) foreach (var p in clicked.Pairs) byClick[p.Source] = p;
             // Short fits first, each one's similarity to the template the next one's pose (see RePoseWeights).
             for (int pass = 0; pass < RePosePasses; pass++)
             {
-                var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, clicked, false, cancel); // its rounds are not reported: not measured
+                var first = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, RePoseWeights, clicked, byClick, false, cancel); // its rounds are not reported: not measured
                 var inFirst = VerticesIn(source.Length, sourceTriangles, first.Use);
                 var fitVertices = Enumerable.Range(0, source.Length).Where(v => inFirst[v]).ToList();
                 if (fitVertices.Count < 4) break;
@@ -110,7 +113,7 @@ namespace ExpressionBasis.Landmarks
                 result.RePose = repose;
             }
             Phase("re-pose fits");
-            var full = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, ClosestPointWeights, clicked, true, cancel);
+            var full = Fit(source, posed, sourceTriangles, landmarks, target, targetTriangles, tree, finder, ClosestPointWeights, clicked, byClick, true, cancel);
             var fit = full.Result;
             var pieces = full.Pieces;
             result.Fitted = fit.Deformed;
@@ -120,8 +123,6 @@ namespace ExpressionBasis.Landmarks
             var placed = LandmarkNeighbourhoodFit.Place(posed, MeshAdjacency.VertexNormals(posed, sourceTriangles), fit.Deformed,
                                                         VerticesIn(source.Length, sourceTriangles, full.Use), landmarks, tree, Bounds.Diagonal(target));
             var normals = MeshAdjacency.VertexNormals(fit.Deformed, sourceTriangles);
-            var byClick = new Dictionary<int, MarkerPair>();
-            if (clicked != null) foreach (var p in clicked.Pairs) byClick[p.Source] = p;
             for (int index = 0; index < landmarks.Landmarks.Count; index++)
             {
                 var l = landmarks.Landmarks[index];
@@ -149,11 +150,9 @@ namespace ExpressionBasis.Landmarks
         }
 
         static FitRun Fit(Vec3[] source, Vec3[] posed, int[] sourceTriangles, LandmarkSet landmarks,
-            Vec3[] target, int[] targetTriangles, TriangleTree tree, LandmarkTargets finder, double[] weights, MarkerSet clicked, bool measure, CancellationToken cancel)
+            Vec3[] target, int[] targetTriangles, TriangleTree tree, LandmarkTargets finder, double[] weights, MarkerSet clicked, Dictionary<int, MarkerPair> byClick, bool measure, CancellationToken cancel)
         {
             var posedNormals = MeshAdjacency.VertexNormals(posed, sourceTriangles);
-            var byClick = new Dictionary<int, MarkerPair>();
-            if (clicked != null) foreach (var p in clicked.Pairs) byClick[p.Source] = p;
             var provisional = new MarkerSet(landmarks.Landmarks.Select(l => byClick.TryGetValue(l.Vertex, out var click)
                 ? new MarkerPair(l.Vertex, click.Target, l.Name)
                 : new MarkerPair(l.Vertex, finder.Find(posed[l.Vertex], posedNormals[l.Vertex], null, null).Vertex, l.Name)));

@@ -79,12 +79,8 @@ namespace ExpressionBasis.Solve
         void FactorizeBySupernodes(double[] aValues, int threads)
         {
             var s = _symbolic;
-            var cx = new double[s.CRows.Length];
-            var entry = s.CEntryOfA;
-            for (int p = 0; p < entry.Length; p++)
-                if (entry[p] >= 0) cx[entry[p]] = aValues[p];
             var supernodes = s.Supernodes();
-            int failed = SupernodalCholesky.Factor(s, supernodes, cx, _rows, _values, threads);
+            int failed = SupernodalCholesky.Factor(s, supernodes, aValues, _rows, _values, threads);
             FactorWorkers = Math.Max(1, supernodes.Split(s, threads).Workers.Length);
             if (failed >= 0) throw new NotPositiveDefiniteException(failed);
         }

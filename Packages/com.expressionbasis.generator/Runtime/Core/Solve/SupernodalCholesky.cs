@@ -18,12 +18,13 @@ namespace ExpressionBasis.Solve
     /// </summary>
     internal static class SupernodalCholesky
     {
-        /// <summary>Factors C (its values <paramref name="cx"/> in <see cref="CholeskySymbolic.CRows"/>' order) into
+        /// <summary>Factors C = P A Pᵀ (A's stored values <paramref name="aValues"/>, each put straight into its
+        /// panel through <see cref="CholeskySymbolic.CEntryOfA"/> and <see cref="CholeskySupernodes.PanelPlaceOfC"/>) into
         /// L stored column by column as the up-looking factorization stores it (<paramref name="rows"/>,
         /// <paramref name="values"/>, positions from <see cref="CholeskySymbolic.LColumns"/>), the supernodes
         /// of independent subtrees on up to <paramref name="threads"/> cores (<see cref="CholeskySchedule"/>'s
         /// split), the top after them on one. Returns the first column whose pivot is not positive, or −1.</summary>
-        public static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] cx, int[] rows, double[] values, int threads)
+        public static int Factor(CholeskySymbolic symbolic, CholeskySupernodes sn, double[] aValues, int[] rows, double[] values, int threads)
         {
             var split = sn.Split(symbolic, threads);
             var scratch = sn.Rent(split.Workers.Length + 1);
@@ -32,7 +33,9 @@ namespace ExpressionBasis.Solve
                 var panel = scratch.Panel;
                 Array.Clear(panel, 0, panel.Length);
                 var place = sn.PanelPlaceOfC;
-                for (int e = 0; e < cx.Length; e++) panel[place[e]] = cx[e];
+                var entry = symbolic.CEntryOfA;
+                for (int p = 0; p < entry.Length; p++)
+                    if (entry[p] >= 0) panel[place[entry[p]]] = aValues[p];
                 int workers = split.Workers.Length;
                 var heads = new int[workers + 1][];
                 for (int w = 0; w <= workers; w++)

@@ -117,6 +117,16 @@ namespace ExpressionBasis.Tests.Transfer
             return x;
         }
 
+        /// <summary><paramref name="x"/> is CSparse's solution of A x = <paramref name="rhs"/> (same ordering),
+        /// entry by entry within <paramref name="tolerance"/> of its largest entry.</summary>
+        static void AssertSolvesAsCSparse(CompressedColumnStorage<double> a, double[] rhs, double[] x, double tolerance)
+        {
+            var expected = new double[rhs.Length];
+            SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
+            double largest = expected.Max(Math.Abs);
+            for (int i = 0; i < rhs.Length; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(tolerance * largest), $"against CSparse, row {i}");
+        }
+
         [Test]
         public void SubtreesFactoredOnTwoCoresGiveTheSameFactorToTheLastBit()
         {
@@ -131,9 +141,7 @@ namespace ExpressionBasis.Tests.Transfer
             var x1 = Solve(one, rhs);
             var x2 = Solve(two, rhs);
             for (int i = 0; i < n; i++) Assert.That(x2[i], Is.EqualTo(x1[i]), $"row {i}");
-            var expected = new double[n];
-            SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
-            for (int i = 0; i < n; i++) Assert.That(x2[i], Is.EqualTo(expected[i]).Within(1e-12 * expected.Max(Math.Abs)), $"against CSparse, row {i}");
+            AssertSolvesAsCSparse(a, rhs, x2, 1e-12);
         }
 
         [Test]
@@ -147,14 +155,7 @@ namespace ExpressionBasis.Tests.Transfer
                     if (b.RowIndices[p] == j) b.Values[p] += 5 + j % 7;
             var factor = new CholeskyFactor(symbolic, b);
             var rhs = Enumerable.Range(0, 300).Select(i => Math.Sin(i)).ToArray();
-            var block = new double[300];
-            factor.Gather(rhs, block, 0, 1);
-            factor.SolveBlock(block, 1);
-            var x = new double[300];
-            factor.Scatter(block, 0, 1, x);
-            var expected = new double[300];
-            SparseCholesky.Create(b, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
-            for (int i = 0; i < 300; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(1e-12 * expected.Max(Math.Abs)), $"row {i}");
+            AssertSolvesAsCSparse(b, rhs, Solve(factor, rhs), 1e-12);
         }
 
         /// <summary>The factorization by supernodes gives the up-looking one's L to rounding, entry by
@@ -181,10 +182,7 @@ namespace ExpressionBasis.Tests.Transfer
             for (int p = 0; p < v1.Length; p++) Assert.That(v2[p], Is.EqualTo(v1[p]).Within(1e-12 * largest), $"entry {p}");
             int n = symbolic.Size;
             var rhs = Enumerable.Range(0, n).Select(i => Math.Cos(0.3 * i)).ToArray();
-            var x = Solve(blocks, rhs);
-            var expected = new double[n];
-            SparseCholesky.Create(a, ColumnOrdering.MinimumDegreeAtPlusA).Solve(rhs, expected);
-            for (int i = 0; i < n; i++) Assert.That(x[i], Is.EqualTo(expected[i]).Within(1e-11 * expected.Max(Math.Abs)), $"against CSparse, row {i}");
+            AssertSolvesAsCSparse(a, rhs, Solve(blocks, rhs), 1e-11);
         }
 
         [Test]
